@@ -1,0 +1,23 @@
+# The environment model, query constructor, strategy planners, experiments and the CLI.
+file(GLOB_RECURSE OMPL_SEMANTIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(FILTER OMPL_SEMANTIC_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
+add_library(ompl_semantic_core ${OMPL_SEMANTIC_SOURCES})
+add_library(ompl_semantic::ompl_semantic ALIAS ompl_semantic_core)
+set_target_properties(ompl_semantic_core PROPERTIES EXPORT_NAME ompl_semantic OUTPUT_NAME ompl_semantic)
+target_include_directories(ompl_semantic_core PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ompl_semantic_core
+    PUBLIC ompl_semantic::datalog ompl_semantic::samplers ompl::ompl fcl Eigen3::Eigen yaml-cpp::yaml-cpp
+    PRIVATE assimp::assimp Boost::graph)
+
+file(GLOB OMPL_SEMANTIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+if(OMPL_SEMANTIC_CLI_SOURCES)
+    add_executable(ompl-semantic ${OMPL_SEMANTIC_CLI_SOURCES})
+    target_link_libraries(ompl-semantic PRIVATE ompl_semantic::ompl_semantic assimp::assimp)
+    install(TARGETS ompl-semantic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+install(TARGETS ompl_semantic_core EXPORT ompl_semanticTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
