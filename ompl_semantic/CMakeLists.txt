@@ -8,13 +8,16 @@ target_include_directories(ompl_semantic_core PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_semantic_core
-    PUBLIC ompl_semantic::datalog ompl_semantic::samplers ompl::ompl fcl Eigen3::Eigen yaml-cpp::yaml-cpp
+    PUBLIC ompl::ompl fcl Eigen3::Eigen yaml-cpp::yaml-cpp
     PRIVATE assimp::assimp Boost::graph)
 
 file(GLOB OMPL_SEMANTIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 if(OMPL_SEMANTIC_CLI_SOURCES)
+    find_package(CLI11 REQUIRED)
+    find_package(nlohmann_json REQUIRED)
     add_executable(ompl-semantic ${OMPL_SEMANTIC_CLI_SOURCES})
-    target_link_libraries(ompl-semantic PRIVATE ompl_semantic::ompl_semantic assimp::assimp)
+    target_link_libraries(ompl-semantic PRIVATE ompl_semantic::ompl_semantic assimp::assimp CLI11::CLI11
+        nlohmann_json::nlohmann_json)
     install(TARGETS ompl-semantic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include "ompl_semantic/environment/Scene.h"
+
+namespace ompl_semantic
+{
+    /** \brief Point-in-solid test for a closed triangle mesh: parity of the crossings of a +z ray, with the
+        triangles bucketed on an xy grid. Needed because FCL's mesh-mesh test sees surfaces only and misses a
+        body buried inside solid material. */
+    class PointInMesh
+    {
+    public:
+        explicit PointInMesh(const TriangleMesh &mesh, int gridSize = 32);
+        /** \brief True if \a p (mesh frame) is inside the solid. */
+        bool contains(const Eigen::Vector3d &p) const;
+        const Eigen::AlignedBox3d &bounds() const { return bounds_; }
+
+    private:
+        std::vector<Eigen::Vector3d> v_;
+        std::vector<std::array<int, 3>> t_;
+        std::vector<std::vector<int>> buckets_;
+        Eigen::AlignedBox3d bounds_;
+        int n_;
+        double cellX_, cellY_;
+    };
+
+    /** \brief FCL geometry of one rigid body, shared by every checker that uses it. */
+    struct CollisionBody
+    {
+        std::string name;
+        std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> geometry;
+        std::shared_ptr<PointInMesh> inside;
+        Eigen::Vector3d probe;  ///< one vertex of the body, body frame: inside another solid iff the body is buried in it
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        double radius = 0.0;
+    };
+
+    /** \brief Builds the FCL BVH of a mesh. \throws std::runtime_error naming \a what on an FCL error code. */
+    std::shared_ptr<CollisionBody> makeCollisionBody(const std::string &what, const TriangleMesh &mesh);
+
+    /** \brief Collision world of one moving body against every other body of the scene at its scene pose:
+        FCL broad phase (dynamic AABB tree) plus narrow phase (OBBRSS BVH), plus the containment test.
+        Const member functions are thread-safe. */
+    class CollisionWorld
+    {
+    public:
+        CollisionWorld(const Scene &scene, const std::string &movingBody);
+
+        /** \brief True if the moving body at \a pose touches no obstacle and is not inside one. */
+        bool isValid(const Eigen::Isometry3d &pose) const;
+        /** \brief Smallest distance between the moving body at \a pose and any obstacle (FCL), 0 in contact. */
+        double distance(const Eigen::Isometry3d &pose) const;
+        /** \brief Name of an obstacle the moving body collides with at \a pose, empty if none. */
+        std::string collidingObstacle(const Eigen::Isometry3d &pose) const;
+
+        const RigidBody &moving() const { return *moving_; }
+        std::size_t checks() const { return checks_.load(std::memory_order_relaxed); }
+        void resetChecks() { checks_ = 0; }
+
+    private:
+        bool buried(const Eigen::Isometry3d &pose) const;
+        const RigidBody *moving_;
+        std::shared_ptr<CollisionBody> movingBody_;
+        std::vector<std::shared_ptr<CollisionBody>> obstacles_;
+        std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
+        std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager_;
+        mutable std::atomic<std::size_t> checks_{0};
+    };
+
+    /** \brief OMPL validity checker for a free-flying body in SE(3) (ompl::base::SE3StateSpace) over a
+        CollisionWorld. Counts the checks it made. Thread-safe. */
+    class SceneValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        SceneValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionWorld> world);
+        bool isValid(const ompl::base::State *state) const override;
+        double clearance(const ompl::base::State *state) const override;
+        std::size_t checks() const { return checks_.load(std::memory_order_relaxed); }
+        void resetChecks() { checks_ = 0; }
+        const CollisionWorld &world() const { return *world_; }
+
+    private:
+        std::shared_ptr<const CollisionWorld> world_;
+        mutable std::atomic<std::size_t> checks_{0};
+    };
+
+    /** \brief SE(3) state to pose. */
+    Eigen::Isometry3d stateToPose(const ompl::base::State *state);
+    void poseToState(const Eigen::Isometry3d &pose, ompl::base::State *state);
+}  // namespace ompl_semantic

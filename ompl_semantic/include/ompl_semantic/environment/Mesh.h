@@ -1,0 +1,103 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace ompl_semantic
+{
+    /** \brief An indexed triangle mesh in metres; triangles are counter-clockwise seen from outside. */
+    struct TriangleMesh
+    {
+        std::vector<Eigen::Vector3d> vertices;
+        std::vector<std::array<int, 3>> triangles;
+
+        /** \brief Signed volume by the divergence theorem (positive for a closed, outward-oriented mesh). */
+        double volume() const;
+        /** \brief True when every undirected edge is shared by exactly two triangles with opposite orientations. */
+        bool isWatertight() const;
+        /** \brief Number of triangles whose area is below \a minArea. */
+        std::size_t degenerateTriangles(double minArea = 1e-14) const;
+        Eigen::AlignedBox3d bounds() const;
+        /** \brief Largest distance of a vertex from the body origin. */
+        double radius() const;
+        void append(const TriangleMesh &other);
+        TriangleMesh transformed(const Eigen::Isometry3d &pose) const;
+        /** \brief Splits triangle edges at vertices that lie on them (T-junctions), so that faces generated
+            piecewise share their edges. Merges duplicate vertices first. */
+        void weld(double tolerance = 1e-9);
+    };
+
+    /** \brief A convex 2D cross-section, counter-clockwise, centred on the origin. */
+    struct Section2D
+    {
+        enum class Kind
+        {
+            Circle,     ///< tessellated with \a sides segments
+            Regular,    ///< a regular polygon with \a sides sides
+            Rectangle,  ///< width x height
+            Polygon     ///< given vertices
+        };
+        Kind kind = Kind::Circle;
+        std::vector<Eigen::Vector2d> vertices;  ///< the tessellated outline, counter-clockwise
+        int sides = 0;                          ///< symmetry order: 0 = continuous (circle)
+
+        static Section2D circle(double radius, int segments);
+        /** \brief A regular polygon whose first vertex lies at \a rotation radians from the x axis. */
+        static Section2D regular(int sides, double circumradius, double rotation = 0.0);
+        static Section2D rectangle(double width, double height);
+        /** \throws std::invalid_argument if the polygon is not convex or not simple. */
+        static Section2D polygon(std::vector<Eigen::Vector2d> vertices);
+
+        /** \brief Semantic shape name of a prism with this section: cylinder, cuboid, triangular_prism, ... */
+        std::string shapeName() const;
+        /** \brief Rotational symmetry order about the prism axis (0 = continuous, 1 = none). */
+        int symmetryOrder() const;
+        double area() const;
+        /** \brief Smallest caliper width (the "width" that clearances are relative to). */
+        double minWidth() const;
+        double circumradius() const;
+        /** \brief Signed distance from p to the outline (positive inside). */
+        double signedDistance(const Eigen::Vector2d &p) const;
+        bool contains(const Eigen::Vector2d &p) const { return signedDistance(p) > 0.0; }
+        Section2D rotated(double angle) const;
+    };
+
+    /** \brief Radial clearance of section \a inner placed inside \a outer (both centred), maximised over the
+        roll angle: the smallest gap between the outlines, negative when \a inner does not fit. \a bestAngle
+        receives the roll of \a inner that achieves it. */
+    double sectionClearance(const Section2D &inner, const Section2D &outer, double *bestAngle = nullptr);
+
+    /** \name Parametric solids, in their body frame: prisms are centred with their axis along z. */
+    ///@{
+    TriangleMesh makeBox(const Eigen::Vector3d &size);
+    TriangleMesh makePrism(const Section2D &section, double length);
+    /** \brief A prism of \a section with a pyramid (a cone for a circle) of height \a tipLength on its +z end;
+        the whole solid spans z in [-length/2, length/2]. */
+    TriangleMesh makeTippedPrism(const Section2D &section, double length, double tipLength);
+
+    /** \brief A prismatic hole cut into the +z face of a block. */
+    struct HoleCut
+    {
+        std::string name;
+        Section2D section;          ///< in the block's xy plane
+        Eigen::Vector2d center{0, 0};
+        double depth = 0.0;         ///< ignored when through
+        bool through = false;
+    };
+    /** \brief A box of \a size centred on the origin with prismatic holes opening on its +z face.
+        \throws std::invalid_argument if a hole leaves the block, holes overlap, or cannot be separated. */
+    TriangleMesh makeBlockWithHoles(const Eigen::Vector3d &size, const std::vector<HoleCut> &holes);
+    ///@}
+
+    /** \brief Loads every mesh of a file through assimp (STL, OBJ, PLY, DAE, ...), triangulated, with
+        duplicate vertices joined, scaled by \a scale. \throws InputError naming the file when assimp
+        cannot read it or it holds no triangles. */
+    TriangleMesh loadMeshFile(const std::string &path, double scale = 1.0);
+
+    /** \brief Writes a mesh through assimp's exporter; \a formatId is assimp's ("stl", "obj", "ply", "collada",
+        "gltf2", "glb2"). \throws std::runtime_error on failure. */
+    void saveMeshFile(const TriangleMesh &mesh, const std::string &path, const std::string &formatId);
+}  // namespace ompl_semantic

@@ -1,0 +1,190 @@
+// ompl-semantic check SCENE.yaml [--json]: loads a scene, builds every layer and prints them.
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "Commands.h"
+#include "ompl_semantic/environment/Environment.h"
+
+namespace ompl_semantic::cli
+{
+    namespace
+    {
+        std::string scenePath;
+        bool asJson = false;
+
+        nlohmann::json vec(const Eigen::Vector3d &v)
+        {
+            return {v.x(), v.y(), v.z()};
+        }
+
+        std::string fmt(const Eigen::Vector3d &v, int precision = 4)
+        {
+            std::ostringstream s;
+            s << std::fixed << std::setprecision(precision) << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+            return s.str();
+        }
+
+        const char *kindName(Place::Kind k)
+        {
+            switch (k)
+            {
+                case Place::Kind::Default:
+                    return "default";
+                case Place::Kind::Box:
+                    return "box";
+                case Place::Kind::Cylinder:
+                    return "cylinder";
+                case Place::Kind::Prism:
+                    return "prism";
+                case Place::Kind::Hole:
+                    return "hole";
+            }
+            return "?";
+        }
+    }  // namespace
+
+    void addCheckCommand(CLI::App &app)
+    {
+        CLI::App *cmd = app.add_subcommand("check", "Load a scene, build every layer of the environment model, print them");
+        cmd->add_option("scene", scenePath, "scene file (YAML)")->required();
+        cmd->add_flag("--json", asJson, "print one JSON object instead of text");
+    }
+
+    int runCheck()
+    {
+        const auto env = Environment::load(scenePath);
+        const Scene &scene = env->scene();
+        const FreeSpace &fs = env->freeSpace();
+
+        nlohmann::json j;
+        j["scene"] = scene.name;
+        j["file"] = scene.file;
+        j["workspace"] = {{"min", vec(scene.workspace.min())}, {"max", vec(scene.workspace.max())}};
+        j["bodies"] = nlohmann::json::array();
+        for (const auto &b : scene.bodies)
+        {
+            nlohmann::json jb = {{"name", b.name},
+                                 {"class", b.className},
+                                 {"geometry", b.geometryType},
+                                 {"shape", b.shape},
+                                 {"mobility", b.movable ? "movable" : "fixed"},
+                                 {"triangles", b.mesh.triangles.size()},
+                                 {"vertices", b.mesh.vertices.size()},
+                                 {"volume", b.mesh.volume()},
+                                 {"watertight", b.mesh.isWatertight()},
+                                 {"position", vec(b.pose.translation())}};
+            if (!b.colour.empty())
+                jb["colour"] = b.colour;
+            if (!b.function.empty())
+                jb["function"] = b.function;
+            if (!b.meshFile.empty())
+                jb["file"] = b.meshFile;
+            j["bodies"].push_back(jb);
+        }
+        j["places"] = nlohmann::json::array();
+        for (std::size_t i = 0; i < scene.places.size(); ++i)
+        {
+            const Place &p = scene.places[i];
+            nlohmann::json jp = {{"name", p.name},
+                                 {"kind", kindName(p.kind)},
+                                 {"cells", fs.placeCells(static_cast<int>(i)).size()},
+                                 {"volume", fs.placeVolume(static_cast<int>(i))},
+                                 {"complexity", p.complexity ? *p.complexity : "unset"}};
+            if (p.congestion)
+                jp["congestion"] = *p.congestion;
+            if (!p.shape.empty())
+                jp["shape"] = p.shape;
+            if (p.kind == Place::Kind::Hole)
+            {
+                jp["body"] = p.body;
+                jp["hole"] = p.hole;
+                jp["region_volume"] = p.regionVolume();
+                jp["opening_direction"] = vec(p.openingDirection());
+            }
+            j["places"].push_back(jp);
+        }
+        j["borders"] = nlohmann::json::array();
+        for (const auto &b : fs.borders())
+            j["borders"].push_back({{"name", b.name},
+                                    {"places", {scene.places[b.placeA].name, scene.places[b.placeB].name}},
+                                    {"center", vec(b.center)},
+                                    {"direction", vec(b.normal)},
+                                    {"extent", b.extent},
+                                    {"opening", b.opening}});
+        j["graph"] = nlohmann::json::array();
+        for (const auto &e : fs.edges())
+            j["graph"].push_back({{"from", fs.borders()[e.from].name},
+                                  {"to", fs.borders()[e.to].name},
+                                  {"place", scene.places[e.place].name},
+                                  {"distance", e.distance}});
+        j["cells"] = {{"free", fs.count(Cell::State::Free)},
+                      {"occupied", fs.count(Cell::State::Occupied)},
+                      {"mixed", fs.count(Cell::State::Mixed)},
+                      {"max_depth", fs.maxDepth()}};
+        j["clearances"] = nlohmann::json::array();
+        for (const auto &c : env->clearances())
+        {
+            if (!c.sameShape)
+                continue;
+            j["clearances"].push_back({{"body", c.body},
+                                       {"place", c.place},
+                                       {"section", c.section},
+                                       {"measured", c.measured},
+                                       {"width", c.width},
+                                       {"relative", c.relative()},
+                                       {"fits", c.section > 0.0}});
+        }
+        const auto minC = env->minClearance();
+        j["min_clearance"] = minC ? nlohmann::json(*minC) : nlohmann::json(nullptr);
+        j["motion_resolution"] = env->motionResolution();
+
+        if (asJson)
+        {
+            std::cout << j.dump(2) << "\n";
+            return 0;
+        }
+        std::cout << "scene " << scene.name << " (" << scene.file << ")\n";
+        std::cout << "workspace " << fmt(scene.workspace.min()) << " .. " << fmt(scene.workspace.max()) << " m\n\n";
+        std::cout << "bodies (" << scene.bodies.size() << ")\n";
+        for (const auto &b : scene.bodies)
+            std::printf("  %-10s %-12s %-16s %-8s %6zu triangles  volume %.3e m^3%s\n", b.name.c_str(),
+                        b.className.c_str(), b.shape.c_str(), b.movable ? "movable" : "fixed", b.mesh.triangles.size(),
+                        b.mesh.volume(), b.mesh.isWatertight() ? "" : "  (not watertight)");
+        std::cout << "\nfree space: octree to depth " << fs.maxDepth() << ": " << fs.count(Cell::State::Free) << " free, "
+                  << fs.count(Cell::State::Occupied) << " occupied, " << fs.count(Cell::State::Mixed) << " mixed cells\n";
+        std::cout << "\nplaces (" << scene.places.size() << ")\n";
+        for (std::size_t i = 0; i < scene.places.size(); ++i)
+        {
+            const Place &p = scene.places[i];
+            std::string where = p.kind == Place::Kind::Hole ? "hole " + p.hole + " of " + p.body : kindName(p.kind);
+            std::printf("  %-6s %-26s %6zu cells  %.3e m^3  complexity %s%s%s\n", p.name.c_str(), where.c_str(),
+                        fs.placeCells(static_cast<int>(i)).size(), fs.placeVolume(static_cast<int>(i)),
+                        p.complexity ? p.complexity->c_str() : "unset", p.shape.empty() ? "" : "  shape ",
+                        p.shape.c_str());
+        }
+        std::cout << "\nborders (" << fs.borders().size() << ")\n";
+        for (const auto &b : fs.borders())
+            std::printf("  %-12s %s | %s  centre %s  direction %s  extent %.4f m\n", b.name.c_str(),
+                        scene.places[b.placeA].name.c_str(), scene.places[b.placeB].name.c_str(), fmt(b.center).c_str(),
+                        fmt(b.normal, 3).c_str(), b.extent);
+        std::cout << "\ntopological graph: " << fs.borders().size() << " border nodes, " << fs.edges().size() << " place arcs\n";
+        for (const auto &e : fs.edges())
+            std::printf("  %s -- %s via %s  %.4f m\n", fs.borders()[e.from].name.c_str(), fs.borders()[e.to].name.c_str(),
+                        scene.places[e.place].name.c_str(), e.distance);
+        std::cout << "\nclearances (movable body in a hole of the same shape)\n";
+        for (const auto &c : env->clearances())
+            if (c.sameShape)
+                std::printf("  %-8s in %-6s radial %.4f mm (%.2f %% of width %.2f mm), FCL distance at the inserted pose %.4f mm%s\n",
+                            c.body.c_str(), c.place.c_str(), c.section * 1e3, 100.0 * c.relative(), c.width * 1e3,
+                            c.measured * 1e3, c.section > 0 ? "" : "  DOES NOT FIT");
+        if (minC)
+            std::printf("minimum clearance %.4f mm; motion resolution %.4f mm\n", *minC * 1e3, env->motionResolution() * 1e3);
+        else
+            std::printf("no movable body has a matching hole; motion resolution %.4f mm\n", env->motionResolution() * 1e3);
+        return 0;
+    }
+}  // namespace ompl_semantic::cli

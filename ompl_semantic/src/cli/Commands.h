@@ -1,0 +1,14 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace ompl_semantic::cli
+{
+    /** \brief Adds every subcommand to \a app; each one registers its own options. */
+    void registerCommands(CLI::App &app);
+    /** \brief Runs the parsed subcommand and returns the exit status. \throws InputError on bad input. */
+    int runSelected(CLI::App &app);
+
+    void addCheckCommand(CLI::App &app);
+    int runCheck();
+}  // namespace ompl_semantic::cli

@@ -1,0 +1,227 @@
+#include "ompl_semantic/environment/CollisionWorld.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+namespace ompl_semantic
+{
+    // ----------------------------------------------------------------------------------------------
+    // PointInMesh
+
+    PointInMesh::PointInMesh(const TriangleMesh &mesh, int gridSize)
+      : v_(mesh.vertices), t_(mesh.triangles), bounds_(mesh.bounds()), n_(gridSize)
+    {
+        const Eigen::Vector3d size = bounds_.sizes();
+        cellX_ = std::max(size.x(), 1e-12) / n_;
+        cellY_ = std::max(size.y(), 1e-12) / n_;
+        buckets_.resize(static_cast<std::size_t>(n_ * n_));
+        for (std::size_t i = 0; i < t_.size(); ++i)
+        {
+            double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+            for (int k = 0; k < 3; ++k)
+            {
+                const auto &p = v_[t_[i][k]];
+                x0 = std::min(x0, p.x());
+                x1 = std::max(x1, p.x());
+                y0 = std::min(y0, p.y());
+                y1 = std::max(y1, p.y());
+            }
+            const int i0 = std::clamp(static_cast<int>((x0 - bounds_.min().x()) / cellX_), 0, n_ - 1);
+            const int i1 = std::clamp(static_cast<int>((x1 - bounds_.min().x()) / cellX_), 0, n_ - 1);
+            const int j0 = std::clamp(static_cast<int>((y0 - bounds_.min().y()) / cellY_), 0, n_ - 1);
+            const int j1 = std::clamp(static_cast<int>((y1 - bounds_.min().y()) / cellY_), 0, n_ - 1);
+            for (int a = i0; a <= i1; ++a)
+                for (int b = j0; b <= j1; ++b)
+                    buckets_[static_cast<std::size_t>(a * n_ + b)].push_back(static_cast<int>(i));
+        }
+    }
+
+    bool PointInMesh::contains(const Eigen::Vector3d &query) const
+    {
+        if (!bounds_.contains(query))
+            return false;
+        // A fixed, tiny, irrational offset keeps the ray off the edges and vertices of axis-aligned meshes.
+        const double px = query.x() + 1.234567e-9 * std::max(cellX_, 1e-3);
+        const double py = query.y() + 2.718281e-9 * std::max(cellY_, 1e-3);
+        const int a = std::clamp(static_cast<int>((px - bounds_.min().x()) / cellX_), 0, n_ - 1);
+        const int b = std::clamp(static_cast<int>((py - bounds_.min().y()) / cellY_), 0, n_ - 1);
+        int crossings = 0;
+        for (int i : buckets_[static_cast<std::size_t>(a * n_ + b)])
+        {
+            const Eigen::Vector3d &p0 = v_[t_[i][0]], &p1 = v_[t_[i][1]], &p2 = v_[t_[i][2]];
+            const double d1 = (p1.x() - p0.x()) * (py - p0.y()) - (p1.y() - p0.y()) * (px - p0.x());
+            const double d2 = (p2.x() - p1.x()) * (py - p1.y()) - (p2.y() - p1.y()) * (px - p1.x());
+            const double d3 = (p0.x() - p2.x()) * (py - p2.y()) - (p0.y() - p2.y()) * (px - p2.x());
+            const bool inside = (d1 > 0 && d2 > 0 && d3 > 0) || (d1 < 0 && d2 < 0 && d3 < 0);
+            if (!inside)
+                continue;
+            // z of the triangle's plane above (px, py)
+            const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
+            if (std::abs(n.z()) < 1e-300)
+                continue;
+            const double z = p0.z() - (n.x() * (px - p0.x()) + n.y() * (py - p0.y())) / n.z();
+            if (z > query.z())
+                ++crossings;
+        }
+        return (crossings % 2) == 1;
+    }
+
+    // ----------------------------------------------------------------------------------------------
+
+    std::shared_ptr<CollisionBody> makeCollisionBody(const std::string &what, const TriangleMesh &mesh)
+    {
+        auto body = std::make_shared<CollisionBody>();
+        body->name = what;
+        body->geometry = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        std::vector<fcl::Vector3d> ps(mesh.vertices.begin(), mesh.vertices.end());
+        std::vector<fcl::Triangle> ts;
+        ts.reserve(mesh.triangles.size());
+        for (const auto &t : mesh.triangles)
+            ts.emplace_back(t[0], t[1], t[2]);
+        int rc = body->geometry->beginModel(static_cast<int>(ts.size()), static_cast<int>(ps.size()));
+        if (rc == fcl::BVH_OK)
+            rc = body->geometry->addSubModel(ps, ts);
+        if (rc == fcl::BVH_OK)
+            rc = body->geometry->endModel();
+        if (rc != fcl::BVH_OK)
+            throw std::runtime_error(what + ": FCL could not build the collision model (BVH return code " +
+                                     std::to_string(rc) + ")");
+        body->geometry->computeLocalAABB();
+        body->inside = std::make_shared<PointInMesh>(mesh);
+        body->probe = mesh.vertices.front();
+        body->radius = mesh.radius();
+        return body;
+    }
+
+    CollisionWorld::CollisionWorld(const Scene &scene, const std::string &movingBody)
+    {
+        moving_ = scene.body(movingBody);
+        if (!moving_)
+            throw std::invalid_argument("no body named '" + movingBody + "' in " + scene.file);
+        movingBody_ = makeCollisionBody(scene.file + ": body '" + movingBody + "'", moving_->mesh);
+        manager_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+        for (const auto &b : scene.bodies)
+        {
+            if (b.name == movingBody)
+                continue;
+            auto cb = makeCollisionBody(scene.file + ": body '" + b.name + "'", b.mesh);
+            cb->pose = b.pose;
+            auto obj = std::make_unique<fcl::CollisionObjectd>(cb->geometry, b.pose.linear(), b.pose.translation());
+            obj->computeAABB();
+            manager_->registerObject(obj.get());
+            objects_.push_back(std::move(obj));
+            obstacles_.push_back(cb);
+        }
+        manager_->setup();
+    }
+
+    bool CollisionWorld::buried(const Eigen::Isometry3d &pose) const
+    {
+        const Eigen::Vector3d probe = pose * movingBody_->probe;
+        const Eigen::Isometry3d inv = pose.inverse();
+        for (const auto &o : obstacles_)
+        {
+            // The moving body lies entirely inside an obstacle ...
+            if (o->inside->contains(o->pose.inverse() * probe))
+                return true;
+            // ... or an obstacle lies entirely inside the moving body.
+            const Eigen::Vector3d q = inv * (o->pose * o->probe);
+            if (movingBody_->inside->contains(q))
+                return true;
+        }
+        return false;
+    }
+
+    bool CollisionWorld::isValid(const Eigen::Isometry3d &pose) const
+    {
+        checks_.fetch_add(1, std::memory_order_relaxed);
+        fcl::CollisionObjectd obj(movingBody_->geometry, pose.linear(), pose.translation());
+        obj.computeAABB();
+        fcl::DefaultCollisionData<double> data;
+        manager_->collide(&obj, &data, fcl::DefaultCollisionFunction<double>);
+        if (data.result.isCollision())
+            return false;
+        return !buried(pose);
+    }
+
+    std::string CollisionWorld::collidingObstacle(const Eigen::Isometry3d &pose) const
+    {
+        fcl::CollisionObjectd obj(movingBody_->geometry, pose.linear(), pose.translation());
+        obj.computeAABB();
+        for (std::size_t i = 0; i < objects_.size(); ++i)
+        {
+            fcl::CollisionRequestd req;
+            fcl::CollisionResultd res;
+            fcl::collide(&obj, objects_[i].get(), req, res);
+            if (res.isCollision())
+                return obstacles_[i]->name;
+        }
+        return {};
+    }
+
+    double CollisionWorld::distance(const Eigen::Isometry3d &pose) const
+    {
+        fcl::CollisionObjectd obj(movingBody_->geometry, pose.linear(), pose.translation());
+        obj.computeAABB();
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto &o : objects_)
+        {
+            fcl::DistanceRequestd req;
+            req.enable_signed_distance = false;
+            fcl::DistanceResultd res;
+            fcl::distance(&obj, o.get(), req, res);
+            best = std::min(best, std::max(0.0, res.min_distance));
+        }
+        return best;
+    }
+
+    // ----------------------------------------------------------------------------------------------
+
+    Eigen::Isometry3d stateToPose(const ompl::base::State *state)
+    {
+        const auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
+        const auto &r = s->rotation();
+        pose.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+        return pose;
+    }
+
+    void poseToState(const Eigen::Isometry3d &pose, ompl::base::State *state)
+    {
+        auto *s = state->as<ompl::base::SE3StateSpace::StateType>();
+        s->setXYZ(pose.translation().x(), pose.translation().y(), pose.translation().z());
+        Eigen::Quaterniond q(pose.linear());
+        q.normalize();
+        s->rotation().w = q.w();
+        s->rotation().x = q.x();
+        s->rotation().y = q.y();
+        s->rotation().z = q.z();
+    }
+
+    SceneValidityChecker::SceneValidityChecker(const ompl::base::SpaceInformationPtr &si,
+                                               std::shared_ptr<const CollisionWorld> world)
+      : ompl::base::StateValidityChecker(si), world_(std::move(world))
+    {
+        specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
+    }
+
+    bool SceneValidityChecker::isValid(const ompl::base::State *state) const
+    {
+        checks_.fetch_add(1, std::memory_order_relaxed);
+        if (!si_->satisfiesBounds(state))
+            return false;
+        return world_->isValid(stateToPose(state));
+    }
+
+    double SceneValidityChecker::clearance(const ompl::base::State *state) const
+    {
+        return world_->distance(stateToPose(state));
+    }
+}  // namespace ompl_semantic

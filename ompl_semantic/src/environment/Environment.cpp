@@ -1,0 +1,126 @@
+#include "ompl_semantic/environment/Environment.h"
+
+#include <cmath>
+
+namespace ompl_semantic
+{
+    std::unique_ptr<Environment> Environment::load(const std::string &scenePath)
+    {
+        return std::make_unique<Environment>(loadScene(scenePath));
+    }
+
+    Environment::Environment(Scene scene) : scene_(std::move(scene))
+    {
+        // Bodies must not intersect at their scene poses: a movable body's start in collision cannot be planned from.
+        for (const auto &b : scene_.bodies)
+        {
+            if (!b.movable)
+                continue;
+            CollisionWorld world(scene_, b.name);
+            if (!world.isValid(b.pose))
+            {
+                std::string other = world.collidingObstacle(b.pose);
+                if (other.empty())
+                    other = "another body (it lies inside its solid)";
+                throw InputError(b.where, "body '" + b.name + "': its pose is in collision with " + other);
+            }
+        }
+        freeSpace_ = std::make_unique<FreeSpace>(scene_, scene_.octreeDepth);
+
+        for (const auto &b : scene_.bodies)
+        {
+            if (!b.movable || !b.section || b.geometryType == "block")
+                continue;
+            for (const auto &p : scene_.places)
+            {
+                if (p.kind != Place::Kind::Hole)
+                    continue;
+                Clearance c;
+                c.body = b.name;
+                c.place = p.name;
+                c.sameShape = b.shape == p.shape;
+                c.width = b.section->minWidth();
+                // Compare the sections in the hole's frame: the body's section as seen when its pointing
+                // direction is against the opening (a pointing direction of +z mirrors the section).
+                Section2D inner = *b.section;
+                if (b.elements.pointingDirection && b.elements.pointingDirection->z() > 0)
+                    for (auto &v : inner.vertices)
+                        v.y() = -v.y();
+                if (inner.vertices.size() > 2 && b.elements.pointingDirection && b.elements.pointingDirection->z() > 0)
+                    std::reverse(inner.vertices.begin(), inner.vertices.end());
+                c.section = sectionClearance(inner, *p.section, &c.roll);
+                if (c.section > 0.0 && b.elements.pointingDirection && b.elements.symmetricVector)
+                {
+                    const double depth = std::min(b.length, p.zMax - p.zMin) * 0.5;
+                    CollisionWorld world(scene_, b.name);
+                    c.measured = world.distance(insertedPose(b, p, depth, c.roll));
+                }
+                clearances_.push_back(c);
+            }
+        }
+    }
+
+    const Clearance *Environment::clearance(const std::string &body, const std::string &place) const
+    {
+        for (const auto &c : clearances_)
+            if (c.body == body && c.place == place)
+                return &c;
+        return nullptr;
+    }
+
+    std::optional<double> Environment::minClearance() const
+    {
+        std::optional<double> best;
+        for (const auto &c : clearances_)
+        {
+            if (!c.sameShape || c.section <= 0.0)
+                continue;
+            const double v = c.measured > 0.0 ? std::min(c.measured, c.section) : c.section;
+            if (!best || v < *best)
+                best = v;
+        }
+        return best;
+    }
+
+    double Environment::motionResolution() const
+    {
+        if (scene_.motionResolution)
+            return *scene_.motionResolution;
+        if (auto c = minClearance())
+            return *c / 2.0;
+        return 0.01 * scene_.workspace.sizes().maxCoeff();
+    }
+
+    double Environment::longestValidSegment(const std::string &body) const
+    {
+        const RigidBody *b = scene_.body(body);
+        const double r = b ? b->mesh.radius() : 0.0;
+        return motionResolution() / std::max(1.0, 2.0 * r);
+    }
+
+    std::shared_ptr<const CollisionWorld> Environment::collisionWorld(const std::string &movingBody) const
+    {
+        return std::make_shared<CollisionWorld>(scene_, movingBody);
+    }
+
+    Eigen::Isometry3d Environment::insertedPose(const RigidBody &body, const Place &place, double depth, double roll) const
+    {
+        const Eigen::Vector3d p = body.elements.pointingDirection.value_or(-Eigen::Vector3d::UnitZ()).normalized();
+        Eigen::Vector3d s = body.elements.symmetricVector.value_or(Eigen::Vector3d::UnitX());
+        s = (s - s.dot(p) * p).normalized();
+        const Eigen::Vector3d into = -place.openingDirection();
+        Eigen::Vector3d t = Eigen::AngleAxisd(roll, place.openingDirection()) * place.symmetricVector();
+        t = (t - t.dot(into) * into).normalized();
+        Eigen::Matrix3d B, T;
+        B << p, s, p.cross(s);
+        T << into, t, into.cross(t);
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = T * B.transpose();
+        double lead = -1e300;
+        for (const auto &v : body.mesh.vertices)
+            lead = std::max(lead, v.dot(p));
+        const Eigen::Vector3d leadWorld = place.openingCenter() + into * depth;
+        pose.translation() = leadWorld - pose.linear() * (p * lead);
+        return pose;
+    }
+}  // namespace ompl_semantic

@@ -1,0 +1,775 @@
+#include "ompl_semantic/environment/Mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unordered_map>
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "ompl_semantic/environment/InputError.h"
+
+namespace ompl_semantic
+{
+    // ----------------------------------------------------------------------------------------------
+    // TriangleMesh
+
+    double TriangleMesh::volume() const
+    {
+        double v = 0.0;
+        for (const auto &t : triangles)
+            v += vertices[t[0]].dot(vertices[t[1]].cross(vertices[t[2]]));
+        return v / 6.0;
+    }
+
+    bool TriangleMesh::isWatertight() const
+    {
+        std::map<std::pair<int, int>, int> directed;
+        for (const auto &t : triangles)
+            for (int k = 0; k < 3; ++k)
+                ++directed[{t[k], t[(k + 1) % 3]}];
+        for (const auto &[edge, count] : directed)
+        {
+            if (count != 1)
+                return false;
+            auto rev = directed.find({edge.second, edge.first});
+            if (rev == directed.end() || rev->second != 1)
+                return false;
+        }
+        return !triangles.empty();
+    }
+
+    std::size_t TriangleMesh::degenerateTriangles(double minArea) const
+    {
+        std::size_t n = 0;
+        for (const auto &t : triangles)
+        {
+            const double area =
+                0.5 * (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]).norm();
+            if (!(area >= minArea))
+                ++n;
+        }
+        return n;
+    }
+
+    Eigen::AlignedBox3d TriangleMesh::bounds() const
+    {
+        Eigen::AlignedBox3d box;
+        for (const auto &v : vertices)
+            box.extend(v);
+        return box;
+    }
+
+    double TriangleMesh::radius() const
+    {
+        double r = 0.0;
+        for (const auto &v : vertices)
+            r = std::max(r, v.norm());
+        return r;
+    }
+
+    void TriangleMesh::append(const TriangleMesh &other)
+    {
+        const int offset = static_cast<int>(vertices.size());
+        vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
+        for (auto t : other.triangles)
+            triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    }
+
+    TriangleMesh TriangleMesh::transformed(const Eigen::Isometry3d &pose) const
+    {
+        TriangleMesh out = *this;
+        for (auto &v : out.vertices)
+            v = pose * v;
+        return out;
+    }
+
+    void TriangleMesh::weld(double tolerance)
+    {
+        // 1. Merge vertices closer than the tolerance (quantised hashing; neighbours checked).
+        std::vector<int> remap(vertices.size());
+        std::vector<Eigen::Vector3d> merged;
+        std::map<std::array<long long, 3>, std::vector<int>> grid;
+        const double cell = std::max(tolerance * 4.0, 1e-12);
+        for (std::size_t i = 0; i < vertices.size(); ++i)
+        {
+            const Eigen::Vector3d &v = vertices[i];
+            std::array<long long, 3> key{static_cast<long long>(std::floor(v.x() / cell)),
+                                         static_cast<long long>(std::floor(v.y() / cell)),
+                                         static_cast<long long>(std::floor(v.z() / cell))};
+            int found = -1;
+            for (long long dx = -1; dx <= 1 && found < 0; ++dx)
+                for (long long dy = -1; dy <= 1 && found < 0; ++dy)
+                    for (long long dz = -1; dz <= 1 && found < 0; ++dz)
+                    {
+                        auto it = grid.find({key[0] + dx, key[1] + dy, key[2] + dz});
+                        if (it == grid.end())
+                            continue;
+                        for (int j : it->second)
+                            if ((merged[j] - v).norm() <= tolerance)
+                            {
+                                found = j;
+                                break;
+                            }
+                    }
+            if (found < 0)
+            {
+                found = static_cast<int>(merged.size());
+                merged.push_back(v);
+                grid[key].push_back(found);
+            }
+            remap[i] = found;
+        }
+        vertices = merged;
+        std::vector<std::array<int, 3>> tris;
+        for (auto t : triangles)
+        {
+            std::array<int, 3> r{remap[t[0]], remap[t[1]], remap[t[2]]};
+            if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2])
+                tris.push_back(r);
+        }
+        triangles = tris;
+
+        // 2. Split edges at vertices lying on them, until none is left.
+        bool changed = true;
+        while (changed)
+        {
+            changed = false;
+            std::vector<std::array<int, 3>> next;
+            next.reserve(triangles.size());
+            for (const auto &t : triangles)
+            {
+                bool split = false;
+                for (int k = 0; k < 3 && !split; ++k)
+                {
+                    const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+                    const Eigen::Vector3d &pa = vertices[a], &pb = vertices[b];
+                    const Eigen::Vector3d ab = pb - pa;
+                    const double len2 = ab.squaredNorm();
+                    std::vector<std::pair<double, int>> on;
+                    for (std::size_t v = 0; v < vertices.size(); ++v)
+                    {
+                        if (static_cast<int>(v) == a || static_cast<int>(v) == b || static_cast<int>(v) == c)
+                            continue;
+                        const Eigen::Vector3d ap = vertices[v] - pa;
+                        const double s = ap.dot(ab) / len2;
+                        if (s <= 1e-9 || s >= 1.0 - 1e-9)
+                            continue;
+                        if ((ap - s * ab).norm() <= tolerance)
+                            on.emplace_back(s, static_cast<int>(v));
+                    }
+                    if (on.empty())
+                        continue;
+                    std::sort(on.begin(), on.end());
+                    int prev = a;
+                    for (const auto &p : on)
+                    {
+                        next.push_back({prev, p.second, c});
+                        prev = p.second;
+                    }
+                    next.push_back({prev, b, c});
+                    split = true;
+                }
+                if (split)
+                    changed = true;
+                else
+                    next.push_back(t);
+            }
+            triangles.swap(next);
+        }
+    }
+
+    // ----------------------------------------------------------------------------------------------
+    // Section2D
+
+    namespace
+    {
+        double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+        {
+            return a.x() * b.y() - a.y() * b.x();
+        }
+    }  // namespace
+
+    Section2D Section2D::circle(double radius, int segments)
+    {
+        if (!(radius > 0.0) || segments < 3)
+            throw std::invalid_argument("a circle needs a positive radius and at least 3 segments");
+        Section2D s;
+        s.kind = Kind::Circle;
+        s.sides = segments;
+        for (int i = 0; i < segments; ++i)
+        {
+            const double a = 2.0 * M_PI * i / segments;
+            s.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a));
+        }
+        return s;
+    }
+
+    Section2D Section2D::regular(int sides, double circumradius, double rotation)
+    {
+        if (sides < 3 || !(circumradius > 0.0))
+            throw std::invalid_argument("a regular polygon needs at least 3 sides and a positive circumradius");
+        Section2D s;
+        s.kind = Kind::Regular;
+        s.sides = sides;
+        for (int i = 0; i < sides; ++i)
+        {
+            const double a = rotation + 2.0 * M_PI * i / sides;
+            s.vertices.emplace_back(circumradius * std::cos(a), circumradius * std::sin(a));
+        }
+        return s;
+    }
+
+    Section2D Section2D::rectangle(double width, double height)
+    {
+        if (!(width > 0.0) || !(height > 0.0))
+            throw std::invalid_argument("a rectangle needs a positive width and height");
+        Section2D s;
+        s.kind = Kind::Rectangle;
+        s.sides = 4;
+        s.vertices = {{width / 2, -height / 2}, {width / 2, height / 2}, {-width / 2, height / 2}, {-width / 2, -height / 2}};
+        return s;
+    }
+
+    Section2D Section2D::polygon(std::vector<Eigen::Vector2d> vertices)
+    {
+        if (vertices.size() < 3)
+            throw std::invalid_argument("a polygon needs at least 3 vertices");
+        double area2 = 0.0;
+        for (std::size_t i = 0; i < vertices.size(); ++i)
+            area2 += cross2(vertices[i], vertices[(i + 1) % vertices.size()]);
+        if (std::abs(area2) < 1e-14)
+            throw std::invalid_argument("the polygon has zero area");
+        if (area2 < 0)
+            std::reverse(vertices.begin(), vertices.end());
+        const std::size_t n = vertices.size();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Eigen::Vector2d e1 = vertices[(i + 1) % n] - vertices[i];
+            const Eigen::Vector2d e2 = vertices[(i + 2) % n] - vertices[(i + 1) % n];
+            if (cross2(e1, e2) <= 1e-15)
+                throw std::invalid_argument("the polygon is not strictly convex at vertex " + std::to_string((i + 1) % n + 1));
+        }
+        // Centre on the area centroid, so that the prism axis passes through it.
+        Eigen::Vector2d c(0, 0);
+        double a = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double w = cross2(vertices[i], vertices[(i + 1) % n]);
+            c += (vertices[i] + vertices[(i + 1) % n]) * w;
+            a += w;
+        }
+        c /= 3.0 * a;
+        Section2D s;
+        s.kind = Kind::Polygon;
+        s.sides = 1;
+        for (auto &v : vertices)
+            s.vertices.push_back(v - c);
+        return s;
+    }
+
+    std::string Section2D::shapeName() const
+    {
+        switch (kind)
+        {
+            case Kind::Circle:
+                return "cylinder";
+            case Kind::Rectangle:
+                return "cuboid";
+            case Kind::Regular:
+                if (sides == 3)
+                    return "triangular_prism";
+                if (sides == 4)
+                    return "cuboid";
+                if (sides == 5)
+                    return "pentagonal_prism";
+                if (sides == 6)
+                    return "hexagonal_prism";
+                return "prism_" + std::to_string(sides);
+            case Kind::Polygon:
+                return "polygon_prism";
+        }
+        return "polygon_prism";
+    }
+
+    int Section2D::symmetryOrder() const
+    {
+        switch (kind)
+        {
+            case Kind::Circle:
+                return 0;
+            case Kind::Regular:
+                return sides;
+            case Kind::Rectangle:
+            {
+                const double w = vertices[0].x() * 2, h = vertices[1].y() * 2;
+                return std::abs(w - h) < 1e-12 ? 4 : 2;
+            }
+            case Kind::Polygon:
+                return 1;
+        }
+        return 1;
+    }
+
+    double Section2D::area() const
+    {
+        double a = 0.0;
+        for (std::size_t i = 0; i < vertices.size(); ++i)
+            a += cross2(vertices[i], vertices[(i + 1) % vertices.size()]);
+        return a / 2.0;
+    }
+
+    double Section2D::minWidth() const
+    {
+        double best = std::numeric_limits<double>::infinity();
+        const std::size_t n = vertices.size();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Eigen::Vector2d e = (vertices[(i + 1) % n] - vertices[i]).normalized();
+            const Eigen::Vector2d normal(-e.y(), e.x());
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            for (const auto &v : vertices)
+            {
+                lo = std::min(lo, v.dot(normal));
+                hi = std::max(hi, v.dot(normal));
+            }
+            best = std::min(best, hi - lo);
+        }
+        return best;
+    }
+
+    double Section2D::circumradius() const
+    {
+        double r = 0.0;
+        for (const auto &v : vertices)
+            r = std::max(r, v.norm());
+        return r;
+    }
+
+    double Section2D::signedDistance(const Eigen::Vector2d &p) const
+    {
+        const std::size_t n = vertices.size();
+        bool inside = true;
+        double inner = std::numeric_limits<double>::infinity();
+        double outer = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Eigen::Vector2d &a = vertices[i], &b = vertices[(i + 1) % n];
+            const Eigen::Vector2d e = b - a;
+            const double len = e.norm();
+            const double side = cross2(e, p - a) / len;  // > 0: left of the edge, i.e. inside
+            if (side <= 0.0)
+                inside = false;
+            inner = std::min(inner, side);
+            const double t = std::clamp((p - a).dot(e) / (len * len), 0.0, 1.0);
+            outer = std::min(outer, (a + t * e - p).norm());
+        }
+        return inside ? inner : -outer;
+    }
+
+    Section2D Section2D::rotated(double angle) const
+    {
+        Section2D s = *this;
+        const Eigen::Rotation2Dd r(angle);
+        for (auto &v : s.vertices)
+            v = r * v;
+        return s;
+    }
+
+    double sectionClearance(const Section2D &inner, const Section2D &outer, double *bestAngle)
+    {
+        auto gap = [&](double angle) {
+            const Section2D in = inner.rotated(angle);
+            double g = std::numeric_limits<double>::infinity();
+            for (const auto &v : in.vertices)
+                g = std::min(g, outer.signedDistance(v));
+            if (g <= 0.0)
+                return g;
+            for (const auto &v : outer.vertices)
+                g = std::min(g, -in.signedDistance(v));
+            return g;
+        };
+        const int order = inner.symmetryOrder();
+        const double period = order == 0 ? 2.0 * M_PI / std::max(3, inner.sides) : 2.0 * M_PI / order;
+        const int steps = 360;
+        double best = -std::numeric_limits<double>::infinity(), angle = 0.0;
+        for (int i = 0; i < steps; ++i)
+        {
+            const double a = period * i / steps;
+            const double g = gap(a);
+            if (g > best)
+            {
+                best = g;
+                angle = a;
+            }
+        }
+        // Refine around the best sample by golden-section search.
+        double lo = angle - period / steps, hi = angle + period / steps;
+        const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
+        for (int i = 0; i < 40; ++i)
+        {
+            const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
+            if (gap(m1) > gap(m2))
+                hi = m2;
+            else
+                lo = m1;
+        }
+        const double refined = 0.5 * (lo + hi);
+        if (gap(refined) > best)
+        {
+            best = gap(refined);
+            angle = refined;
+        }
+        if (bestAngle)
+            *bestAngle = angle;
+        return best;
+    }
+
+    // ----------------------------------------------------------------------------------------------
+    // Parametric solids
+
+    namespace
+    {
+        int addVertex(TriangleMesh &m, const Eigen::Vector3d &v)
+        {
+            m.vertices.push_back(v);
+            return static_cast<int>(m.vertices.size()) - 1;
+        }
+
+        /** Triangulates the face z = const of the rectangle [lo, hi] minus the given convex holes (each one
+            separable from the others by an axis-parallel line); up = outward normal +z. */
+        void rectangleWithHoles(TriangleMesh &m, Eigen::Vector2d lo, Eigen::Vector2d hi,
+                                std::vector<std::vector<Eigen::Vector2d>> holes, double z, bool up)
+        {
+            auto tri = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c) {
+                int ia = addVertex(m, {a.x(), a.y(), z});
+                int ib = addVertex(m, {b.x(), b.y(), z});
+                int ic = addVertex(m, {c.x(), c.y(), z});
+                if (up)
+                    m.triangles.push_back({ia, ib, ic});
+                else
+                    m.triangles.push_back({ia, ic, ib});
+            };
+            if (holes.empty())
+            {
+                tri(lo, {hi.x(), lo.y()}, hi);
+                tri(lo, hi, {lo.x(), hi.y()});
+                return;
+            }
+            if (holes.size() == 1)
+            {
+                const auto &poly = holes[0];
+                Eigen::Vector2d c(0, 0);
+                for (const auto &v : poly)
+                    c += v;
+                c /= static_cast<double>(poly.size());
+                std::vector<double> angles;
+                for (const auto &v : poly)
+                    angles.push_back(std::atan2(v.y() - c.y(), v.x() - c.x()));
+                for (const Eigen::Vector2d corner : {lo, Eigen::Vector2d(hi.x(), lo.y()), hi, Eigen::Vector2d(lo.x(), hi.y())})
+                    angles.push_back(std::atan2(corner.y() - c.y(), corner.x() - c.x()));
+                std::sort(angles.begin(), angles.end());
+                angles.erase(std::unique(angles.begin(), angles.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                             angles.end());
+                auto rayPolygon = [&](const Eigen::Vector2d &d) {
+                    double best = std::numeric_limits<double>::infinity();
+                    for (std::size_t i = 0; i < poly.size(); ++i)
+                    {
+                        const Eigen::Vector2d a = poly[i] - c, e = poly[(i + 1) % poly.size()] - poly[i];
+                        const double den = cross2(d, e);
+                        if (std::abs(den) < 1e-15)
+                            continue;
+                        const double t = cross2(a, e) / den, s = cross2(a, d) / den;
+                        if (t > 0 && s >= -1e-12 && s <= 1 + 1e-12)
+                            best = std::min(best, t);
+                    }
+                    return c + best * d;
+                };
+                auto rayBox = [&](const Eigen::Vector2d &d) {
+                    double t = std::numeric_limits<double>::infinity();
+                    if (d.x() > 1e-15)
+                        t = std::min(t, (hi.x() - c.x()) / d.x());
+                    if (d.x() < -1e-15)
+                        t = std::min(t, (lo.x() - c.x()) / d.x());
+                    if (d.y() > 1e-15)
+                        t = std::min(t, (hi.y() - c.y()) / d.y());
+                    if (d.y() < -1e-15)
+                        t = std::min(t, (lo.y() - c.y()) / d.y());
+                    Eigen::Vector2d p = c + t * d;
+                    // snap onto the rectangle so that corners are exact
+                    p.x() = std::clamp(p.x(), lo.x(), hi.x());
+                    p.y() = std::clamp(p.y(), lo.y(), hi.y());
+                    for (const Eigen::Vector2d corner : {lo, Eigen::Vector2d(hi.x(), lo.y()), hi, Eigen::Vector2d(lo.x(), hi.y())})
+                        if ((p - corner).norm() < 1e-12)
+                            p = corner;
+                    return p;
+                };
+                std::vector<Eigen::Vector2d> in, out;
+                for (double a : angles)
+                {
+                    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+                    Eigen::Vector2d pin = rayPolygon(d);
+                    for (const auto &v : poly)
+                        if ((v - pin).norm() < 1e-12)
+                            pin = v;
+                    in.push_back(pin);
+                    out.push_back(rayBox(d));
+                }
+                const std::size_t n = angles.size();
+                for (std::size_t k = 0; k < n; ++k)
+                {
+                    const std::size_t j = (k + 1) % n;
+                    if ((out[k] - out[j]).norm() > 1e-15)
+                        tri(in[k], out[k], out[j]);
+                    if ((in[k] - in[j]).norm() > 1e-15)
+                        tri(in[k], out[j], in[j]);
+                }
+                return;
+            }
+            // Several holes: split along an axis-parallel line through a gap between them.
+            for (int axis = 0; axis < 2; ++axis)
+            {
+                std::vector<std::pair<double, double>> spans;
+                for (const auto &h : holes)
+                {
+                    double a = std::numeric_limits<double>::infinity(), b = -a;
+                    for (const auto &v : h)
+                    {
+                        a = std::min(a, v[axis]);
+                        b = std::max(b, v[axis]);
+                    }
+                    spans.emplace_back(a, b);
+                }
+                std::vector<std::size_t> order(holes.size());
+                for (std::size_t i = 0; i < order.size(); ++i)
+                    order[i] = i;
+                std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return spans[i].first < spans[j].first; });
+                double reach = spans[order[0]].second;
+                for (std::size_t k = 1; k < order.size(); ++k)
+                {
+                    if (spans[order[k]].first > reach)
+                    {
+                        const double cut = 0.5 * (reach + spans[order[k]].first);
+                        std::vector<std::vector<Eigen::Vector2d>> left, right;
+                        for (std::size_t i = 0; i < holes.size(); ++i)
+                            (spans[i].second < cut ? left : right).push_back(holes[i]);
+                        Eigen::Vector2d hiLeft = hi, loRight = lo;
+                        hiLeft[axis] = cut;
+                        loRight[axis] = cut;
+                        rectangleWithHoles(m, lo, hiLeft, left, z, up);
+                        rectangleWithHoles(m, loRight, hi, right, z, up);
+                        return;
+                    }
+                    reach = std::max(reach, spans[order[k]].second);
+                }
+            }
+            throw std::invalid_argument("holes overlap or cannot be separated by a straight cut parallel to the block's sides");
+        }
+
+        void prismSides(TriangleMesh &m, const std::vector<Eigen::Vector2d> &ring, double z0, double z1, bool outward)
+        {
+            const std::size_t n = ring.size();
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const auto &a = ring[i], &b = ring[(i + 1) % n];
+                int bi = addVertex(m, {a.x(), a.y(), z0}), bj = addVertex(m, {b.x(), b.y(), z0});
+                int ti = addVertex(m, {a.x(), a.y(), z1}), tj = addVertex(m, {b.x(), b.y(), z1});
+                if (outward)
+                {
+                    m.triangles.push_back({bi, bj, tj});
+                    m.triangles.push_back({bi, tj, ti});
+                }
+                else
+                {
+                    m.triangles.push_back({bi, tj, bj});
+                    m.triangles.push_back({bi, ti, tj});
+                }
+            }
+        }
+
+        void polygonCap(TriangleMesh &m, const std::vector<Eigen::Vector2d> &ring, double z, bool up)
+        {
+            Eigen::Vector2d c(0, 0);
+            for (const auto &v : ring)
+                c += v;
+            c /= static_cast<double>(ring.size());
+            const int ic = addVertex(m, {c.x(), c.y(), z});
+            const std::size_t n = ring.size();
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                int a = addVertex(m, {ring[i].x(), ring[i].y(), z});
+                int b = addVertex(m, {ring[(i + 1) % n].x(), ring[(i + 1) % n].y(), z});
+                if (up)
+                    m.triangles.push_back({ic, a, b});
+                else
+                    m.triangles.push_back({ic, b, a});
+            }
+        }
+    }  // namespace
+
+    TriangleMesh makePrism(const Section2D &section, double length)
+    {
+        if (!(length > 0.0))
+            throw std::invalid_argument("a prism needs a positive length");
+        TriangleMesh m;
+        prismSides(m, section.vertices, -length / 2, length / 2, true);
+        polygonCap(m, section.vertices, length / 2, true);
+        polygonCap(m, section.vertices, -length / 2, false);
+        m.weld();
+        return m;
+    }
+
+    TriangleMesh makeBox(const Eigen::Vector3d &size)
+    {
+        return makePrism(Section2D::rectangle(size.x(), size.y()), size.z());
+    }
+
+    TriangleMesh makeTippedPrism(const Section2D &section, double length, double tipLength)
+    {
+        if (!(length > 0.0) || !(tipLength > 0.0) || tipLength >= length)
+            throw std::invalid_argument("a tipped prism needs 0 < tip_length < length");
+        TriangleMesh m;
+        const double z0 = -length / 2, z1 = length / 2 - tipLength;
+        prismSides(m, section.vertices, z0, z1, true);
+        polygonCap(m, section.vertices, z0, false);
+        const int apex = addVertex(m, {0, 0, length / 2});
+        const std::size_t n = section.vertices.size();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const auto &a = section.vertices[i], &b = section.vertices[(i + 1) % n];
+            int ia = addVertex(m, {a.x(), a.y(), z1}), ib = addVertex(m, {b.x(), b.y(), z1});
+            m.triangles.push_back({ia, ib, apex});
+        }
+        m.weld();
+        return m;
+    }
+
+    TriangleMesh makeBlockWithHoles(const Eigen::Vector3d &size, const std::vector<HoleCut> &holes)
+    {
+        if (!(size.minCoeff() > 0.0))
+            throw std::invalid_argument("a block needs a positive size");
+        const Eigen::Vector2d lo(-size.x() / 2, -size.y() / 2), hi(size.x() / 2, size.y() / 2);
+        const double top = size.z() / 2, bottom = -size.z() / 2;
+        std::vector<std::vector<Eigen::Vector2d>> all, through;
+        TriangleMesh m;
+        for (const auto &h : holes)
+        {
+            std::vector<Eigen::Vector2d> ring;
+            for (const auto &v : h.section.vertices)
+            {
+                const Eigen::Vector2d p = v + h.center;
+                if (!(p.x() > lo.x() && p.x() < hi.x() && p.y() > lo.y() && p.y() < hi.y()))
+                    throw std::invalid_argument("hole '" + h.name + "' reaches outside the block's top face");
+                ring.push_back(p);
+            }
+            if (!h.through && !(h.depth > 0.0 && h.depth < size.z()))
+                throw std::invalid_argument("hole '" + h.name + "': a blind hole needs 0 < depth < the block's height (use through: true for a through hole)");
+            all.push_back(ring);
+            if (h.through)
+                through.push_back(ring);
+            const double floor = h.through ? bottom : top - h.depth;
+            prismSides(m, ring, floor, top, false);
+            if (!h.through)
+                polygonCap(m, ring, floor, true);
+        }
+        rectangleWithHoles(m, lo, hi, all, top, true);
+        rectangleWithHoles(m, lo, hi, through, bottom, false);
+        const std::vector<Eigen::Vector2d> outline = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+        prismSides(m, outline, bottom, top, true);
+        m.weld();
+        return m;
+    }
+
+    // ----------------------------------------------------------------------------------------------
+    // Files through assimp
+
+    TriangleMesh loadMeshFile(const std::string &path, double scale)
+    {
+        struct stat st;
+        if (stat(path.c_str(), &st) != 0)
+            throw InputError({path}, "mesh file does not exist");
+        if (S_ISDIR(st.st_mode))
+            throw InputError({path}, "mesh path is a directory, not a file");
+        if (st.st_size == 0)
+            throw InputError({path}, "mesh file is empty");
+        Assimp::Importer importer;
+        importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+        const aiScene *scene = importer.ReadFile(
+            path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+        if (!scene || !scene->mRootNode)
+            throw InputError({path}, std::string("assimp cannot read the mesh: ") + importer.GetErrorString());
+        TriangleMesh out;
+        std::function<void(const aiNode *, const aiMatrix4x4 &)> visit = [&](const aiNode *node, const aiMatrix4x4 &parent) {
+            const aiMatrix4x4 transform = parent * node->mTransformation;
+            for (unsigned i = 0; i < node->mNumMeshes; ++i)
+            {
+                const aiMesh *mesh = scene->mMeshes[node->mMeshes[i]];
+                const int offset = static_cast<int>(out.vertices.size());
+                for (unsigned v = 0; v < mesh->mNumVertices; ++v)
+                {
+                    const aiVector3D p = transform * mesh->mVertices[v];
+                    out.vertices.emplace_back(p.x * scale, p.y * scale, p.z * scale);
+                }
+                for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+                {
+                    const aiFace &face = mesh->mFaces[f];
+                    if (face.mNumIndices != 3)
+                        continue;
+                    out.triangles.push_back({offset + static_cast<int>(face.mIndices[0]),
+                                             offset + static_cast<int>(face.mIndices[1]),
+                                             offset + static_cast<int>(face.mIndices[2])});
+                }
+            }
+            for (unsigned c = 0; c < node->mNumChildren; ++c)
+                visit(node->mChildren[c], transform);
+        };
+        visit(scene->mRootNode, aiMatrix4x4());
+        if (out.triangles.empty())
+            throw InputError({path}, "mesh has no triangles");
+        for (const auto &v : out.vertices)
+            if (!v.allFinite())
+                throw InputError({path}, "mesh has a vertex with a NaN or infinite coordinate");
+        return out;
+    }
+
+    void saveMeshFile(const TriangleMesh &mesh, const std::string &path, const std::string &formatId)
+    {
+        aiScene scene;
+        scene.mRootNode = new aiNode();
+        scene.mMaterials = new aiMaterial *[1];
+        scene.mMaterials[0] = new aiMaterial();
+        scene.mNumMaterials = 1;
+        scene.mMeshes = new aiMesh *[1];
+        scene.mMeshes[0] = new aiMesh();
+        scene.mNumMeshes = 1;
+        scene.mMeshes[0]->mMaterialIndex = 0;
+        scene.mRootNode->mMeshes = new unsigned int[1];
+        scene.mRootNode->mMeshes[0] = 0;
+        scene.mRootNode->mNumMeshes = 1;
+        aiMesh *m = scene.mMeshes[0];
+        m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+        m->mNumVertices = static_cast<unsigned>(mesh.vertices.size());
+        m->mVertices = new aiVector3D[m->mNumVertices];
+        for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+            m->mVertices[i] = aiVector3D(static_cast<float>(mesh.vertices[i].x()), static_cast<float>(mesh.vertices[i].y()),
+                                         static_cast<float>(mesh.vertices[i].z()));
+        m->mNumFaces = static_cast<unsigned>(mesh.triangles.size());
+        m->mFaces = new aiFace[m->mNumFaces];
+        for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+        {
+            m->mFaces[f].mNumIndices = 3;
+            m->mFaces[f].mIndices = new unsigned int[3];
+            for (int k = 0; k < 3; ++k)
+                m->mFaces[f].mIndices[k] = static_cast<unsigned>(mesh.triangles[f][k]);
+        }
+        Assimp::Exporter exporter;
+        if (exporter.Export(&scene, formatId, path) != AI_SUCCESS)
+            throw std::runtime_error(path + ": assimp cannot export: " + exporter.GetErrorString());
+    }
+}  // namespace ompl_semantic

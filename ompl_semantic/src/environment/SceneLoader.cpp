@@ -1,0 +1,484 @@
+#include "ompl_semantic/environment/Scene.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "ompl_semantic/environment/YamlReader.h"
+
+namespace ompl_semantic
+{
+    namespace
+    {
+        const std::vector<std::string> kGeometryTypes = {"box",   "cylinder", "tipped_cylinder", "prism",
+                                                         "polygon_prism", "block", "mesh"};
+
+        Section2D readSection(MapReader &r, const std::string &what)
+        {
+            const std::string shape = r.oneOf("shape", {"circle", "regular", "rectangle", "polygon"}, "");
+            try
+            {
+                if (shape == "circle")
+                    return Section2D::circle(r.positive("radius"), r.integer("segments", 32, 3, 1024));
+                if (shape == "regular")
+                    return Section2D::regular(r.integer("sides", 0, 3, 1024), r.positive("circumradius"),
+                                              r.number("rotation", 0.0));
+                if (shape == "rectangle")
+                {
+                    YAML::Node n = r.required("size");
+                    Eigen::Vector2d s = toVec2(r.file(), n, what + ": 'size'");
+                    if (!(s.minCoeff() > 0.0))
+                        r.fail(n, "'size' must be positive");
+                    return Section2D::rectangle(s.x(), s.y());
+                }
+                YAML::Node n = r.required("vertices");
+                if (!n.IsSequence())
+                    r.fail(n, "'vertices' must be a list of [x, y] points");
+                std::vector<Eigen::Vector2d> vs;
+                for (std::size_t i = 0; i < n.size(); ++i)
+                    vs.push_back(toVec2(r.file(), n[i], what + ": vertex " + std::to_string(i + 1)));
+                try
+                {
+                    return Section2D::polygon(vs);
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    r.fail(n, e.what());
+                }
+            }
+            catch (const std::invalid_argument &e)
+            {
+                r.fail(r.node(), e.what());
+            }
+        }
+
+        Eigen::Isometry3d readPose(const std::string &file, const YAML::Node &node, const std::string &what)
+        {
+            MapReader r(file, node, what + ": pose");
+            Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+            pose.translation() = r.vec3("position", Eigen::Vector3d::Zero());
+            if (r.has("orientation"))
+                pose.linear() = toQuaternion(file, r.required("orientation"), what + ": orientation").toRotationMatrix();
+            r.finish();
+            return pose;
+        }
+
+        void readElements(const std::string &file, const YAML::Node &node, const std::string &what, GeometricElements &e)
+        {
+            MapReader r(file, node, what + ": elements");
+            if (r.has("origin"))
+                e.origin = r.vec3("origin");
+            if (r.has("central_axis"))
+                e.centralAxis = r.unitVec3("central_axis");
+            if (r.has("pointing_direction"))
+                e.pointingDirection = r.unitVec3("pointing_direction");
+            if (r.has("opening_direction"))
+                e.openingDirection = r.unitVec3("opening_direction");
+            if (r.has("symmetric_vector"))
+                e.symmetricVector = r.unitVec3("symmetric_vector");
+            r.finish();
+        }
+
+        void readGeometry(const std::string &file, const YAML::Node &node, RigidBody &b)
+        {
+            const std::string what = "body '" + b.name + "': geometry";
+            MapReader r(file, node, what);
+            b.geometryType = r.oneOf("type", kGeometryTypes, "");
+            const YAML::Node at = r.node();
+            try
+            {
+                if (b.geometryType == "box")
+                {
+                    YAML::Node n = r.required("size");
+                    Eigen::Vector3d s = toVec3(file, n, what + ": 'size'");
+                    if (!(s.minCoeff() > 0.0))
+                        r.fail(n, "'size' must be positive in every axis");
+                    b.mesh = makeBox(s);
+                    b.section = Section2D::rectangle(s.x(), s.y());
+                    b.length = s.z();
+                }
+                else if (b.geometryType == "cylinder" || b.geometryType == "tipped_cylinder")
+                {
+                    const double radius = r.positive("radius");
+                    b.length = r.positive("length");
+                    b.section = Section2D::circle(radius, r.integer("segments", 32, 3, 1024));
+                    if (b.geometryType == "cylinder")
+                        b.mesh = makePrism(*b.section, b.length);
+                    else
+                    {
+                        YAML::Node n = r.required("tip_length");
+                        const double tip = toNumber(file, n, what + ": 'tip_length'");
+                        if (!(tip > 0.0 && tip < b.length))
+                            r.fail(n, "'tip_length' must be in (0, length)");
+                        b.mesh = makeTippedPrism(*b.section, b.length, tip);
+                    }
+                }
+                else if (b.geometryType == "prism")
+                {
+                    b.sectionRotation = r.number("rotation", 0.0);
+                    b.section = Section2D::regular(r.integer("sides", 0, 3, 1024), r.positive("circumradius"),
+                                                   b.sectionRotation);
+                    b.length = r.positive("length");
+                    b.mesh = makePrism(*b.section, b.length);
+                }
+                else if (b.geometryType == "polygon_prism")
+                {
+                    b.section = readSection(r, what);
+                    b.length = r.positive("length");
+                    b.mesh = makePrism(*b.section, b.length);
+                }
+                else if (b.geometryType == "block")
+                {
+                    YAML::Node n = r.required("size");
+                    Eigen::Vector3d s = toVec3(file, n, what + ": 'size'");
+                    if (!(s.minCoeff() > 0.0))
+                        r.fail(n, "'size' must be positive in every axis");
+                    std::vector<HoleCut> cuts;
+                    YAML::Node hs = r.optional("holes");
+                    if (hs && !hs.IsSequence())
+                        r.fail(hs, "'holes' must be a list");
+                    std::set<std::string> names;
+                    for (std::size_t i = 0; hs && i < hs.size(); ++i)
+                    {
+                        MapReader h(file, hs[i], what + ": hole " + std::to_string(i + 1));
+                        HoleInfo info;
+                        info.cut.name = h.name("name");
+                        if (!names.insert(info.cut.name).second)
+                            throw InputError(locationOf(file, h.required("name")),
+                                             what + ": two holes are named '" + info.cut.name + "'");
+                        MapReader sec(file, h.required("section"), what + ": hole '" + info.cut.name + "': section");
+                        if (sec.has("rotation"))
+                            info.rotation = sec.number("rotation");
+                        info.cut.section = readSection(sec, sec.what());
+                        if (info.cut.section.kind != Section2D::Kind::Regular && info.rotation != 0.0)
+                            info.cut.section = info.cut.section.rotated(info.rotation);
+                        sec.finish();
+                        info.cut.center = toVec2(file, h.required("at"), what + ": hole '" + info.cut.name + "': 'at'");
+                        info.cut.through = h.boolean("through", false);
+                        if (!info.cut.through)
+                        {
+                            YAML::Node dn = h.required("depth");
+                            info.cut.depth = toNumber(file, dn, "hole '" + info.cut.name + "': 'depth'");
+                            if (!(info.cut.depth > 0.0 && info.cut.depth < s.z()))
+                                h.fail(dn, "'depth' must be in (0, block height " + std::to_string(s.z()) +
+                                               "); use through: true for a through hole");
+                        }
+                        h.finish();
+                        info.top = s.z() / 2;
+                        info.floor = info.cut.through ? -s.z() / 2 : s.z() / 2 - info.cut.depth;
+                        cuts.push_back(info.cut);
+                        b.holes.push_back(info);
+                    }
+                    b.mesh = makeBlockWithHoles(s, cuts);
+                }
+                else  // mesh
+                {
+                    YAML::Node fn = r.required("file");
+                    const std::string rel = toName(file, fn, what + ": 'file'");
+                    std::filesystem::path p(rel);
+                    if (p.is_relative())
+                        p = std::filesystem::path(file).parent_path() / p;
+                    b.meshFile = p.lexically_normal().string();
+                    const double scale = r.positive("scale", 1.0);
+                    try
+                    {
+                        b.mesh = loadMeshFile(b.meshFile, scale);
+                    }
+                    catch (const InputError &e)
+                    {
+                        throw InputError(locationOf(file, fn), what + ": " + e.what());
+                    }
+                    const std::size_t bad = b.mesh.degenerateTriangles();
+                    if (bad * 10 > b.mesh.triangles.size())
+                        throw InputError(locationOf(file, fn),
+                                         what + ": " + b.meshFile + ": " + std::to_string(bad) + " of " +
+                                             std::to_string(b.mesh.triangles.size()) +
+                                             " triangles are degenerate (zero area)");
+                }
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw InputError(locationOf(file, at), what + ": " + e.what());
+            }
+            r.finish();
+        }
+
+        Place readPlaceRegion(const std::string &file, MapReader &r, Place p)
+        {
+            MapReader g(file, r.required("region"), "place '" + p.name + "': region");
+            const std::string type = g.oneOf("type", {"box", "cylinder", "prism"}, "");
+            if (g.has("pose"))
+                p.pose = readPose(file, g.required("pose"), g.what());
+            try
+            {
+                if (type == "box")
+                {
+                    p.kind = Place::Kind::Box;
+                    YAML::Node n = g.required("size");
+                    p.size = toVec3(file, n, g.what() + ": 'size'");
+                    if (!(p.size.minCoeff() > 0.0))
+                        g.fail(n, "'size' must be positive in every axis");
+                    p.section = Section2D::rectangle(p.size.x(), p.size.y());
+                    p.zMin = -p.size.z() / 2;
+                    p.zMax = p.size.z() / 2;
+                    p.shape = "cuboid";
+                }
+                else
+                {
+                    p.kind = type == "cylinder" ? Place::Kind::Cylinder : Place::Kind::Prism;
+                    if (type == "cylinder")
+                        p.section = Section2D::circle(g.positive("radius"), g.integer("segments", 32, 3, 1024));
+                    else
+                    {
+                        p.sectionRotation = g.number("rotation", 0.0);
+                        p.section = Section2D::regular(g.integer("sides", 0, 3, 1024), g.positive("circumradius"),
+                                                       p.sectionRotation);
+                    }
+                    const double len = g.positive("length");
+                    p.zMin = -len / 2;
+                    p.zMax = len / 2;
+                    p.shape = p.section->shapeName();
+                }
+            }
+            catch (const std::invalid_argument &e)
+            {
+                g.fail(g.node(), e.what());
+            }
+            g.finish();
+            return p;
+        }
+
+        void readAttributes(MapReader &r, Place &p)
+        {
+            if (r.has("complexity"))
+                p.complexity = r.oneOf("complexity", {"free", "narrow"}, "");
+            if (r.has("congestion"))
+                p.congestion = r.oneOf("congestion", {"low", "medium", "high"}, "");
+            if (r.has("shape"))
+                p.shape = r.name("shape");
+        }
+
+        bool insideWorkspace(const Eigen::AlignedBox3d &ws, const Eigen::AlignedBox3d &b)
+        {
+            return ws.contains(b);
+        }
+    }  // namespace
+
+    bool Place::contains(const Eigen::Vector3d &p) const
+    {
+        if (kind == Kind::Default)
+            return false;
+        const Eigen::Vector3d q = pose.inverse() * p;
+        if (q.z() < zMin || q.z() > zMax)
+            return false;
+        return section->signedDistance(q.head<2>() - sectionCenter) >= 0.0;
+    }
+
+    double Place::regionVolume() const
+    {
+        if (kind == Kind::Default)
+            return 0.0;
+        return section->area() * (zMax - zMin);
+    }
+
+    Eigen::AlignedBox3d Place::worldBounds() const
+    {
+        Eigen::AlignedBox3d box;
+        if (kind == Kind::Default)
+            return box;
+        for (const auto &v : section->vertices)
+            for (double z : {zMin, zMax})
+                box.extend(pose * Eigen::Vector3d(v.x() + sectionCenter.x(), v.y() + sectionCenter.y(), z));
+        return box;
+    }
+
+    const RigidBody *Scene::body(const std::string &n) const
+    {
+        for (const auto &b : bodies)
+            if (b.name == n)
+                return &b;
+        return nullptr;
+    }
+
+    const Place *Scene::place(const std::string &n) const
+    {
+        for (const auto &p : places)
+            if (p.name == n)
+                return &p;
+        return nullptr;
+    }
+
+    std::vector<std::string> Scene::movableBodies() const
+    {
+        std::vector<std::string> out;
+        for (const auto &b : bodies)
+            if (b.movable)
+                out.push_back(b.name);
+        return out;
+    }
+
+    Scene loadScene(const std::string &path)
+    {
+        const YAML::Node root = loadYamlFile(path);
+        Scene scene;
+        scene.file = path;
+        MapReader top(path, root, "scene");
+        scene.name = top.name("name", std::filesystem::path(path).parent_path().filename().string());
+        if (top.has("units"))
+        {
+            YAML::Node u = top.required("units");
+            const std::string units = toName(path, u, "'units'");
+            if (units != "metres" && units != "meters" && units != "m")
+                top.fail(u, "units must be metres (lengths in m, angles in rad, quaternions [w, x, y, z]); got '" +
+                                units + "' (scale millimetre meshes with 'scale: 0.001')");
+        }
+        {
+            MapReader ws(path, top.required("workspace"), "workspace");
+            const Eigen::Vector3d lo = ws.vec3("min"), hi = ws.vec3("max");
+            if (!((hi - lo).minCoeff() > 0.0))
+                ws.fail(ws.node(), "'max' must exceed 'min' in every axis");
+            scene.workspace = Eigen::AlignedBox3d(lo, hi);
+            ws.finish();
+        }
+        if (top.has("free_space"))
+        {
+            MapReader fs(path, top.required("free_space"), "free_space");
+            scene.octreeDepth = fs.integer("octree_depth", 7, 1, 10);
+            fs.finish();
+        }
+        if (top.has("planning"))
+        {
+            MapReader pl(path, top.required("planning"), "planning");
+            if (pl.has("motion_resolution"))
+                scene.motionResolution = pl.positive("motion_resolution");
+            pl.finish();
+        }
+
+        // Default place first.
+        Place def;
+        def.name = "P1";
+        def.kind = Place::Kind::Default;
+        def.where = top.location();
+        if (top.has("default_place"))
+        {
+            MapReader dp(path, top.required("default_place"), "default_place");
+            def.where = dp.location();
+            def.name = dp.name("name", "P1");
+            readAttributes(dp, def);
+            dp.finish();
+        }
+        if (!def.complexity)
+            def.complexity = "free";
+        scene.places.push_back(def);
+
+        const YAML::Node bodies = top.required("bodies");
+        if (!bodies.IsSequence() || bodies.size() == 0)
+            top.fail(bodies, "'bodies' must be a non-empty list");
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+        {
+            MapReader r(path, bodies[i], "body " + std::to_string(i + 1));
+            RigidBody b;
+            b.where = r.location();
+            YAML::Node nameNode = r.required("name");
+            b.name = toName(path, nameNode, "body " + std::to_string(i + 1) + ": 'name'");
+            if (scene.body(b.name))
+                throw InputError(locationOf(path, nameNode), "two bodies are named '" + b.name + "'");
+            const std::string what = "body '" + b.name + "'";
+            b.className = r.name("class");
+            b.movable = r.oneOf("mobility", {"fixed", "movable"}, "fixed") == "movable";
+            readGeometry(path, r.required("geometry"), b);
+            if (r.has("pose"))
+                b.pose = readPose(path, r.required("pose"), what);
+            // Shape and default elements follow from the parametric geometry.
+            if (b.section)
+                b.shape = b.geometryType == "box" ? "cuboid" : b.section->shapeName();
+            else
+                b.shape = b.geometryType == "block" ? "block" : "mesh";
+            if (b.section && b.geometryType != "block")
+            {
+                b.elements.origin = Eigen::Vector3d::Zero();
+                b.elements.centralAxis = Eigen::Vector3d::UnitZ();
+                // The leading face of a prism is its -z cap; a tipped cylinder leads with its tip (+z).
+                b.elements.pointingDirection =
+                    b.geometryType == "tipped_cylinder" ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+                b.elements.symmetricVector = Eigen::Vector3d(std::cos(b.sectionRotation), std::sin(b.sectionRotation), 0.0);
+            }
+            if (r.has("semantics"))
+            {
+                MapReader s(path, r.required("semantics"), what + ": semantics");
+                b.shape = s.name("shape", b.shape);
+                b.colour = s.name("colour", "");
+                b.function = s.name("function", "");
+                s.finish();
+            }
+            if (r.has("elements"))
+                readElements(path, r.required("elements"), what, b.elements);
+            r.finish();
+
+            const Eigen::AlignedBox3d local = b.mesh.bounds();
+            const Eigen::AlignedBox3d world = b.mesh.transformed(b.pose).bounds();
+            if ((local.sizes().array() > scene.workspace.sizes().array()).any())
+                throw InputError(b.where, what + ": the body (" + std::to_string(local.sizes().maxCoeff()) +
+                                              " m across) is larger than the workspace; a mesh in millimetres needs 'scale: 0.001'");
+            if (!insideWorkspace(scene.workspace, world))
+                throw InputError(b.where, what + ": the body lies (partly) outside the workspace");
+            scene.bodies.push_back(std::move(b));
+        }
+
+        const YAML::Node places = top.optional("places");
+        if (places && !places.IsSequence())
+            top.fail(places, "'places' must be a list");
+        for (std::size_t i = 0; places && i < places.size(); ++i)
+        {
+            MapReader r(path, places[i], "place " + std::to_string(i + 1));
+            Place p;
+            p.where = r.location();
+            YAML::Node nameNode = r.required("name");
+            p.name = toName(path, nameNode, "place " + std::to_string(i + 1) + ": 'name'");
+            if (scene.place(p.name))
+                throw InputError(locationOf(path, nameNode), "two places are named '" + p.name + "'");
+            if (r.has("hole") == r.has("region"))
+                r.fail(r.node(), "a place needs exactly one of 'hole' (the inside of a body's hole) or 'region'");
+            if (r.has("hole"))
+            {
+                MapReader h(path, r.required("hole"), "place '" + p.name + "': hole");
+                YAML::Node bn = h.required("body");
+                p.body = toName(path, bn, "'body'");
+                const RigidBody *b = scene.body(p.body);
+                if (!b)
+                    h.fail(bn, "no body named '" + p.body + "'");
+                YAML::Node hn = h.required("hole");
+                p.hole = toName(path, hn, "'hole'");
+                const HoleInfo *info = nullptr;
+                for (const auto &hi : b->holes)
+                    if (hi.cut.name == p.hole)
+                        info = &hi;
+                if (!info)
+                {
+                    std::string known;
+                    for (const auto &hi : b->holes)
+                        known += (known.empty() ? "" : ", ") + hi.cut.name;
+                    h.fail(hn, "body '" + p.body + "' has no hole named '" + p.hole + "'" +
+                                   (known.empty() ? std::string(" (it has no holes)") : " (its holes: " + known + ")"));
+                }
+                h.finish();
+                p.kind = Place::Kind::Hole;
+                p.pose = b->pose;
+                p.section = info->cut.section;
+                p.sectionCenter = info->cut.center;
+                p.sectionRotation = info->rotation;
+                p.zMin = info->floor;
+                p.zMax = info->top;
+                p.throughHole = info->cut.through;
+                p.shape = info->cut.section.shapeName();
+            }
+            else
+                p = readPlaceRegion(path, r, p);
+            readAttributes(r, p);
+            r.finish();
+            scene.places.push_back(std::move(p));
+        }
+        top.finish();
+        return scene;
+    }
+}  // namespace ompl_semantic
