@@ -8,7 +8,7 @@ target_include_directories(ompl_semantic_core PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_semantic_core
-    PUBLIC ompl::ompl fcl Eigen3::Eigen yaml-cpp::yaml-cpp
+    PUBLIC ompl_semantic::datalog ompl_semantic::samplers ompl::ompl fcl Eigen3::Eigen yaml-cpp::yaml-cpp
     PRIVATE assimp::assimp Boost::graph)
 
 file(GLOB OMPL_SEMANTIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

@@ -5,12 +5,15 @@ namespace ompl_semantic::cli
     void registerCommands(CLI::App &app)
     {
         addCheckCommand(app);
+        addPlanCommand(app);
     }
 
     int runSelected(CLI::App &app)
     {
         if (app.got_subcommand("check"))
             return runCheck();
+        if (app.got_subcommand("plan"))
+            return runPlan();
         return 2;
     }
 }  // namespace ompl_semantic::cli

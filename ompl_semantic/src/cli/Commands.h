@@ -11,4 +11,6 @@ namespace ompl_semantic::cli
 
     void addCheckCommand(CLI::App &app);
     int runCheck();
+    void addPlanCommand(CLI::App &app);
+    int runPlan();
 }  // namespace ompl_semantic::cli

@@ -1,0 +1,102 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_semantic/environment/Environment.h"
+#include "ompl_semantic/query/PathPlanningQuery.h"
+
+namespace ompl_semantic
+{
+    /** \brief What a strategy uses of the multi-level model (paper 2.4.2 and 3.6). */
+    struct StrategyOptions
+    {
+        bool topological = false;        ///< coarse plan in the topological graph, one inner query per step
+        bool semanticCosts = false;      ///< graph costs depend on the places' complexity and congestion
+        bool funnel = false;             ///< orientation funnel + approach-axis bias while sampling
+        bool keyConfigurations = false;  ///< step goals are key configurations at the borders
+    };
+
+    /** \brief The multi-level planners G, GT, GTS, GO and GTO as one OMPL planner parameterised by what it uses.
+        The problem definition must be a PathPlanningQuery for every strategy but G (which runs its inner
+        planner on any problem). Every knob is a declared parameter, so ompl::tools::Benchmark logs it.
+        Per run it records, as planner-data properties: samples drawn, collision checks, topological steps,
+        the time of each step, whether each border's key configuration was found, and the failed step.
+        The state space's sampler allocator is replaced during solve() and cleared afterwards. */
+    class MultiLevelPlanner : public ompl::base::Planner
+    {
+    public:
+        MultiLevelPlanner(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const Environment> env,
+                          const std::string &name, StrategyOptions options);
+        ~MultiLevelPlanner() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        const StrategyOptions &options() const { return options_; }
+        /** \brief What the last solve() recorded (the planner-data properties). */
+        const std::map<std::string, std::string> &runProperties() const { return properties_; }
+        /** \brief Human-readable outcome of each step of the last solve(). */
+        const std::vector<std::string> &stepReports() const { return stepReports_; }
+
+        void setInnerPlanner(const std::string &name);
+        const std::string &getInnerPlanner() const { return inner_; }
+        void setRange(double r) { range_ = r; }
+        double getRange() const { return range_; }
+        void setGoalBias(double g) { goalBias_ = g; }
+        double getGoalBias() const { return goalBias_; }
+        void setFunnelRadius(double r) { funnelRadius_ = r; }
+        double getFunnelRadius() const { return funnelRadius_; }
+        void setFunnelAngleAtRadius(double a) { angleAtRadius_ = a; }
+        double getFunnelAngleAtRadius() const { return angleAtRadius_; }
+        void setFunnelAngleAtGoal(double a) { angleAtGoal_ = a; }
+        double getFunnelAngleAtGoal() const { return angleAtGoal_; }
+        void setAxisProbability(double p) { axisProbability_ = p; }
+        double getAxisProbability() const { return axisProbability_; }
+        void setUniformProbability(double p) { uniformProbability_ = p; }
+        double getUniformProbability() const { return uniformProbability_; }
+        void setNarrowCost(double c) { narrowCost_ = c; }
+        double getNarrowCost() const { return narrowCost_; }
+        void setKeyAttempts(unsigned n) { keyAttempts_ = n; }
+        unsigned getKeyAttempts() const { return keyAttempts_; }
+
+    private:
+        struct Step
+        {
+            int place = -1;   ///< the place crossed
+            int border = -1;  ///< the border reached; -1 for the last step (goal region)
+        };
+        ompl::base::PlannerStatus solveDirect(const ompl::base::PlannerTerminationCondition &ptc);
+        ompl::base::PlannerStatus solveSteps(const ompl::base::PlannerTerminationCondition &ptc);
+        ompl::base::PlannerPtr makeInner() const;
+        double placeCost(int place) const;
+
+        std::shared_ptr<const Environment> env_;
+        StrategyOptions options_;
+        std::string inner_ = "RRT";
+        double range_ = 0.0;
+        double goalBias_ = 0.05;
+        double funnelRadius_ = 0.0;  ///< 0: twice the body's length
+        double angleAtRadius_ = 1.5707963267948966;
+        double angleAtGoal_ = 0.0;   ///< 0: derived from the clearance
+        double axisProbability_ = 0.3;
+        double uniformProbability_ = 0.05;
+        double narrowCost_ = 10.0;
+        unsigned keyAttempts_ = 200;
+        ompl::RNG rng_;
+        std::map<std::string, std::string> properties_;
+        std::vector<std::string> stepReports_;
+        std::shared_ptr<std::uint64_t> samples_;
+    };
+
+    /** \brief Allocates one of the strategies by name: G, GT, GTS, GO, GTO. \throws std::invalid_argument. */
+    ompl::base::PlannerPtr allocateStrategy(const std::string &strategy, const ompl::base::SpaceInformationPtr &si,
+                                            std::shared_ptr<const Environment> env);
+    StrategyOptions strategyOptions(const std::string &strategy);
+}  // namespace ompl_semantic

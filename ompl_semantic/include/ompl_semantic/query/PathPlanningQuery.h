@@ -1,0 +1,89 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_semantic/query/Experiment.h"
+#include "ompl_semantic/samplers/GoalOrientationSpec.h"
+
+namespace ompl_semantic
+{
+    /** \brief A geometric constraint of the query, in world coordinates: R * bodyVector must equal
+        worldVector (Against: worldVector = minus the target's vector; SameDirection: the target's vector). */
+    struct GeometricConstraint
+    {
+        std::string relation;     ///< against, same_direction
+        std::string element;      ///< the object's element: pointing_direction, symmetric_vector
+        Eigen::Vector3d bodyVector;
+        Eigen::Vector3d targetVector;  ///< the target's vector as the rule gave it (world)
+        Eigen::Vector3d worldVector;   ///< what R * bodyVector must equal
+    };
+
+    /** \brief Where the goal configurations lie: on the hole's axis, with the object's leading point
+        between minDepth and maxDepth below the opening, oriented by \a orientation. */
+    struct InsertionRegion
+    {
+        Eigen::Vector3d openingCenter;
+        Eigen::Vector3d into;  ///< unit, world: from the opening into the hole
+        double minDepth = 0.0, maxDepth = 0.0;
+        Eigen::Vector3d leadBody;  ///< the object's leading point (body frame)
+        samplers::GoalOrientationSpec orientation;
+        double tolerance = 1e-3;  ///< position tolerance of isSatisfied (metres)
+        double angleTolerance = 0.01;
+
+        /** \brief Pose of the object with its leading point at \a depth and rotation \a q. */
+        Eigen::Isometry3d pose(double depth, const Eigen::Quaterniond &q) const;
+    };
+
+    /** \brief The goal of an insertion: a GoalSampleableRegion that draws goal states at once (sample on the
+        axis, then verify with the validity checker), so that RRT's goal bias works and RRTConnect can use it.
+        distanceGoal() = distance to the axis segment plus the angular error up to symmetry. */
+    class InsertionGoal : public ompl::base::GoalSampleableRegion
+    {
+    public:
+        InsertionGoal(const ompl::base::SpaceInformationPtr &si, InsertionRegion region, std::uint_fast32_t seed);
+        double distanceGoal(const ompl::base::State *st) const override;
+        void sampleGoal(ompl::base::State *st) const override;
+        unsigned int maxSampleCount() const override { return 1000000u; }
+        bool couldSample() const override { return true; }
+        const InsertionRegion &region() const { return region_; }
+        /** \brief A valid goal state drawn with up to \a attempts tries; false if none was valid. */
+        bool sampleValid(ompl::base::State *st, unsigned attempts) const;
+
+    private:
+        InsertionRegion region_;
+        std::vector<Eigen::Quaterniond> targets_;
+        mutable ompl::RNG rng_;
+    };
+
+    /** \brief The path planning query description (paper 3.4, Fig. 5) as an OMPL problem definition: a stock
+        planner sees an ordinary ProblemDefinition; the semantic planners read the extra data. */
+    class PathPlanningQuery : public ompl::base::ProblemDefinition
+    {
+    public:
+        explicit PathPlanningQuery(const ompl::base::SpaceInformationPtr &si) : ompl::base::ProblemDefinition(si) {}
+
+        ActionSpec action;
+        std::string object;
+        std::string goalPlace;
+        int goalPlaceIndex = -1;
+        int startPlaceIndex = 0;
+        Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+        std::vector<GeometricConstraint> constraints;
+        InsertionRegion region;
+        std::vector<int> topologicalPath;  ///< border indices, in order
+        double clearance = 0.0;            ///< of the object in the goal place
+        /** \brief Complexity (free, narrow) and congestion of each place, as the rules concluded. */
+        std::map<std::string, std::string> placeComplexity, placeCongestion;
+        /** \brief The Datalog explanation of the goal place, for users who wonder why. */
+        std::string goalPlaceProof;
+    };
+    using PathPlanningQueryPtr = std::shared_ptr<PathPlanningQuery>;
+}  // namespace ompl_semantic

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "ompl_semantic/environment/Environment.h"
+#include "ompl_semantic/ontology_rules/KnowledgeBase.h"
+#include "ompl_semantic/query/Experiment.h"
+#include "ompl_semantic/query/PathPlanningQuery.h"
+
+namespace ompl_semantic
+{
+    /** \brief Adds the environment's facts (bodies, classes, attributes, geometric elements in world
+        coordinates, places, borders, adjacency, clearances) to a knowledge base; vocabulary in
+        ontology_rules/README.md. */
+    void emitSceneFacts(const Environment &env, datalog::KnowledgeBase &kb);
+    /** \brief Adds the facts of a primitive action specification. */
+    void emitActionFacts(const ActionSpec &action, datalog::KnowledgeBase &kb);
+
+    /** \brief Loads the shipped knowledge plus \a extraFiles, the scene's and the actions' facts, and
+        evaluates. \throws InputError carrying every error diagnostic (file:line:col). */
+    datalog::KnowledgeBase buildKnowledge(const Environment &env, const std::vector<ActionSpec> &actions,
+                                          const std::vector<std::string> &extraFiles = {});
+
+    /** \brief The SE(3) space of a free-flying body in the scene's workspace, with the validity checker and
+        the motion resolution set from the scene's clearance. */
+    ompl::base::SpaceInformationPtr makeSpaceInformation(const Environment &env, const std::string &body);
+
+    /** \brief The Path Planning Query Constructor (PPQC, paper 3.4): turns a primitive action into a
+        PathPlanningQuery from the Datalog results (goal place, Against / SameDirection constraints), the
+        environment (start pose, goal region in the hole, topological path). */
+    class QueryConstructor
+    {
+    public:
+        QueryConstructor(const Environment &env, const datalog::KnowledgeBase &kb) : env_(env), kb_(kb) {}
+        /** \throws InputError (located at the action) when the action cannot become a query: no goal place
+            (e.g. the object fits no hole), missing geometric elements, a start in collision. */
+        PathPlanningQueryPtr construct(const ActionSpec &action, const ompl::base::SpaceInformationPtr &si,
+                                       std::uint_fast32_t seed) const;
+
+    private:
+        const Environment &env_;
+        const datalog::KnowledgeBase &kb_;
+    };
+}  // namespace ompl_semantic

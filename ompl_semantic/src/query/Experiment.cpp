@@ -1,0 +1,104 @@
+#include "ompl_semantic/query/Experiment.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "ompl_semantic/environment/YamlReader.h"
+
+namespace ompl_semantic
+{
+    Experiment loadExperiment(const std::string &path)
+    {
+        const YAML::Node root = loadYamlFile(path);
+        MapReader top(path, root, "experiment");
+        Experiment e;
+        e.file = path;
+        auto resolve = [&](const std::string &rel) {
+            std::filesystem::path p(rel);
+            if (p.is_relative())
+                p = std::filesystem::path(path).parent_path() / p;
+            return p.lexically_normal().string();
+        };
+        e.scenePath = resolve(top.name("scene"));
+        if (top.has("knowledge"))
+        {
+            YAML::Node k = top.required("knowledge");
+            if (!k.IsSequence())
+                top.fail(k, "'knowledge' must be a list of knowledge files");
+            for (std::size_t i = 0; i < k.size(); ++i)
+                e.knowledge.push_back(resolve(toName(path, k[i], "knowledge file")));
+        }
+        const YAML::Node actions = top.required("actions");
+        if (!actions.IsSequence() || actions.size() == 0)
+            top.fail(actions, "'actions' must be a non-empty list");
+        std::set<std::string> ids;
+        for (std::size_t i = 0; i < actions.size(); ++i)
+        {
+            MapReader r(path, actions[i], "action " + std::to_string(i + 1));
+            ActionSpec a;
+            a.where = r.location();
+            a.id = r.name("id", "a" + std::to_string(i + 1));
+            if (!ids.insert(a.id).second)
+                r.fail(r.required("id"), "two actions have the id '" + a.id + "'");
+            a.identity = r.oneOf("identity", {"insert", "put"}, "");
+            a.object = r.name("object");
+            a.reference = r.name("reference");
+            if (r.has("constraints"))
+            {
+                YAML::Node cs = r.required("constraints");
+                if (!cs.IsSequence())
+                    r.fail(cs, "'constraints' must be a list");
+                for (std::size_t j = 0; j < cs.size(); ++j)
+                {
+                    SpatialConstraintSpec c;
+                    c.where = locationOf(path, cs[j]);
+                    c.subject = a.object;
+                    c.target = a.reference;
+                    const std::vector<std::string> known = {"shape_aligned", "point_to", "inside", "top", "down",
+                                                            "front", "back", "left", "right"};
+                    if (cs[j].IsScalar())
+                    {
+                        c.relation = toName(path, cs[j], "constraint");
+                    }
+                    else
+                    {
+                        MapReader cr(path, cs[j], "action '" + a.id + "': constraint " + std::to_string(j + 1));
+                        c.relation = cr.name("relation");
+                        c.subject = cr.name("object", a.object);
+                        c.target = cr.name("reference", a.reference);
+                        cr.finish();
+                    }
+                    bool ok = false;
+                    for (const auto &k : known)
+                        ok = ok || k == c.relation;
+                    if (!ok)
+                    {
+                        std::string list;
+                        for (const auto &k : known)
+                            list += (list.empty() ? "" : ", ") + k;
+                        throw InputError(c.where, "action '" + a.id + "': unknown spatial relation '" + c.relation +
+                                                      "' (known: " + list + ")");
+                    }
+                    a.constraints.push_back(c);
+                }
+            }
+            r.finish();
+            e.actions.push_back(a);
+        }
+        if (top.has("planning"))
+        {
+            MapReader p(path, top.required("planning"), "planning");
+            e.strategy = p.oneOf("strategy", {"G", "GT", "GTS", "GO", "GTO"}, "GTO");
+            e.planner = p.name("planner", "RRT");
+            e.time = p.positive("time", 60.0);
+            const double seed = p.number("seed", 1);
+            if (seed < 0 || seed > 4294967295.0 || seed != std::floor(seed))
+                p.fail(p.required("seed"), "'seed' must be an integer in [0, 2^32)");
+            e.seed = static_cast<std::uint32_t>(seed);
+            p.finish();
+        }
+        top.finish();
+        return e;
+    }
+}  // namespace ompl_semantic

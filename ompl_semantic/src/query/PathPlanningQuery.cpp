@@ -1,0 +1,70 @@
+#include "ompl_semantic/query/PathPlanningQuery.h"
+
+#include <cmath>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include "ompl_semantic/environment/CollisionWorld.h"
+
+namespace ompl_semantic
+{
+    Eigen::Isometry3d InsertionRegion::pose(double depth, const Eigen::Quaterniond &q) const
+    {
+        Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+        p.linear() = q.toRotationMatrix();
+        p.translation() = openingCenter + into * depth - p.linear() * leadBody;
+        return p;
+    }
+
+    InsertionGoal::InsertionGoal(const ompl::base::SpaceInformationPtr &si, InsertionRegion region, std::uint_fast32_t seed)
+      : ompl::base::GoalSampleableRegion(si), region_(std::move(region)), targets_(region_.orientation.targetRotations())
+    {
+        rng_.setLocalSeed(seed);
+        setThreshold(1.0);
+    }
+
+    double InsertionGoal::distanceGoal(const ompl::base::State *st) const
+    {
+        const Eigen::Isometry3d pose = stateToPose(st);
+        const Eigen::Quaterniond q(pose.linear());
+        const Eigen::Vector3d lead = pose * region_.leadBody;
+        const Eigen::Vector3d rel = lead - region_.openingCenter;
+        const double along = rel.dot(region_.into);
+        const double radial = (rel - along * region_.into).norm();
+        const double outside = std::max({0.0, region_.minDepth - along, along - region_.maxDepth});
+        const double pos = std::hypot(radial, outside) / region_.tolerance;
+        const double ang = region_.orientation.angularError(q) / region_.angleTolerance;
+        // <= 1 (the threshold) exactly when both errors are within their tolerances.
+        return std::max(pos, ang);
+    }
+
+    void InsertionGoal::sampleGoal(ompl::base::State *st) const
+    {
+        if (!sampleValid(st, 100))
+        {
+            // Nothing valid in 100 tries: hand out an unverified sample; planners check validity themselves.
+            const double depth = rng_.uniformReal(region_.minDepth, region_.maxDepth);
+            Eigen::Quaterniond q = targets_[rng_.uniformInt(0, static_cast<int>(targets_.size()) - 1)];
+            poseToState(region_.pose(depth, q), st);
+        }
+    }
+
+    bool InsertionGoal::sampleValid(ompl::base::State *st, unsigned attempts) const
+    {
+        for (unsigned i = 0; i < attempts; ++i)
+        {
+            const double depth = rng_.uniformReal(region_.minDepth, region_.maxDepth);
+            Eigen::Quaterniond q = targets_[rng_.uniformInt(0, static_cast<int>(targets_.size()) - 1)];
+            if (!region_.orientation.rollConstrained())
+            {
+                const Eigen::AngleAxisd roll(rng_.uniformReal(-M_PI, M_PI), region_.orientation.primary.worldTarget);
+                q = Eigen::Quaterniond(roll) * q;
+            }
+            poseToState(region_.pose(depth, q.normalized()), st);
+            if (si_->isValid(st))
+                return true;
+        }
+        return false;
+    }
+}  // namespace ompl_semantic

@@ -1,0 +1,324 @@
+#include "ompl_semantic/query/QueryConstructor.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include "ompl_semantic/ontology_rules/Value.h"
+
+namespace ompl_semantic
+{
+    namespace dl = datalog;
+
+    namespace
+    {
+        dl::Value sym(const std::string &s)
+        {
+            return dl::Value::symbol(s);
+        }
+        dl::Value v3(const Eigen::Vector3d &v)
+        {
+            return dl::Value::vec3(v.x(), v.y(), v.z());
+        }
+        Eigen::Vector3d toEigen(const dl::Value &v)
+        {
+            const auto &a = v.vec();
+            return {a[0], a[1], a[2]};
+        }
+    }  // namespace
+
+    void emitSceneFacts(const Environment &env, dl::KnowledgeBase &kb)
+    {
+        const Scene &scene = env.scene();
+        const std::string src = "scene " + scene.file;
+        for (const auto &b : scene.bodies)
+        {
+            const std::string s = src + ": body " + b.name;
+            kb.addFact("instance_of", {sym(b.name), sym("RigidBody")}, s);
+            kb.addFact("instance_of", {sym(b.name), sym(b.className)}, s);
+            kb.addFact("has_shape", {sym(b.name), sym(b.shape)}, s);
+            kb.addFact("has_mobility", {sym(b.name), sym(b.movable ? "movable" : "fixed")}, s);
+            if (!b.colour.empty())
+                kb.addFact("has_colour", {sym(b.name), sym(b.colour)}, s);
+            if (!b.function.empty())
+                kb.addFact("has_function", {sym(b.name), sym(b.function)}, s);
+            const Eigen::Matrix3d R = b.pose.linear();
+            const auto &e = b.elements;
+            if (e.origin)
+                kb.addFact("has_origin", {sym(b.name), v3(b.pose * *e.origin)}, s);
+            if (e.centralAxis)
+                kb.addFact("has_central_axis", {sym(b.name), v3(R * *e.centralAxis)}, s);
+            if (e.pointingDirection)
+                kb.addFact("has_pointing_direction", {sym(b.name), v3(R * *e.pointingDirection)}, s);
+            if (e.openingDirection)
+                kb.addFact("has_opening_direction", {sym(b.name), v3(R * *e.openingDirection)}, s);
+            if (e.symmetricVector)
+                kb.addFact("has_symmetric_vector", {sym(b.name), v3(R * *e.symmetricVector)}, s);
+        }
+        for (const auto &p : scene.places)
+        {
+            const std::string s = src + ": place " + p.name;
+            kb.addFact("instance_of", {sym(p.name), sym("Place")}, s);
+            if (p.kind == Place::Kind::Default)
+                kb.addFact("default_place", {sym(p.name)}, s);
+            if (p.complexity)
+                kb.addFact("annotated_complexity", {sym(p.name), sym(*p.complexity)}, s);
+            if (p.congestion)
+                kb.addFact("has_congestion", {sym(p.name), sym(*p.congestion)}, s);
+            if (!p.shape.empty())
+                kb.addFact("has_shape", {sym(p.name), sym(p.shape)}, s);
+            if (p.kind == Place::Kind::Hole)
+            {
+                kb.addFact("instance_of", {sym(p.name), sym("Hole")}, s);
+                kb.addFact("hole_of", {sym(p.name), sym(p.body)}, s);
+                kb.addFact("has_space_in_container", {sym(p.body), sym(p.name)}, s);
+                kb.addFact("has_central_axis", {sym(p.name), v3(p.openingDirection())}, s);
+                kb.addFact("has_opening_direction", {sym(p.name), v3(p.openingDirection())}, s);
+                kb.addFact("has_symmetric_vector", {sym(p.name), v3(p.symmetricVector())}, s);
+                kb.addFact("has_origin", {sym(p.name), v3(p.floorCenter())}, s);
+            }
+        }
+        const auto &borders = env.freeSpace().borders();
+        for (const auto &b : borders)
+        {
+            const std::string s = src + ": border " + b.name;
+            kb.addFact("instance_of", {sym(b.name), sym("Border")}, s);
+            if (b.opening)
+            {
+                kb.addFact("instance_of", {sym(b.name), sym("Opening")}, s);
+                kb.addFact("has_opening", {sym(b.body), sym(b.name)}, s);
+            }
+            kb.addFact("connects", {sym(b.name), sym(scene.places[b.placeA].name), sym(scene.places[b.placeB].name)}, s);
+            kb.addFact("has_opening_direction", {sym(b.name), v3(-b.normal)}, s);
+            kb.addFact("has_center", {sym(b.name), v3(b.center)}, s);
+        }
+        for (const auto &c : env.clearances())
+            if (c.sameShape)
+                kb.addFact("radial_clearance", {sym(c.body), sym(c.place), dl::Value::number(c.section)},
+                           src + ": measured clearance");
+    }
+
+    void emitActionFacts(const ActionSpec &a, dl::KnowledgeBase &kb)
+    {
+        const std::string s = a.where.str();
+        kb.addFact("instance_of", {sym(a.id), sym("PrimitiveAction")}, s);
+        kb.addFact("action_identity", {sym(a.id), sym(a.identity)}, s);
+        kb.addFact("manipulated_object", {sym(a.id), sym(a.object)}, s);
+        kb.addFact("reference_geometry", {sym(a.id), sym(a.reference)}, s);
+        for (const auto &c : a.constraints)
+            kb.addFact("spatial_constraint", {sym(a.id), sym(c.relation), sym(c.subject), sym(c.target)}, c.where.str());
+    }
+
+    dl::KnowledgeBase buildKnowledge(const Environment &env, const std::vector<ActionSpec> &actions,
+                                     const std::vector<std::string> &extraFiles)
+    {
+        dl::KnowledgeBase kb;
+        kb.loadFile((std::filesystem::path(dl::shippedKnowledgeDir()) / "all.yaml").string());
+        for (const auto &f : extraFiles)
+            kb.loadFile(f);
+        emitSceneFacts(env, kb);
+        for (const auto &a : actions)
+            emitActionFacts(a, kb);
+        kb.evaluate();
+        std::string errors;
+        FileLocation first;
+        for (const auto &d : kb.diagnostics())
+        {
+            if (d.severity != dl::Diagnostic::Severity::Error)
+                continue;
+            if (errors.empty())
+                first = {d.location.file, d.location.line, d.location.column};
+            errors += (errors.empty() ? "" : "\n") + d.str();
+        }
+        if (!errors.empty())
+            throw InputError(first, "the knowledge base reports errors:\n" + errors);
+        return kb;
+    }
+
+    ompl::base::SpaceInformationPtr makeSpaceInformation(const Environment &env, const std::string &body)
+    {
+        auto space = std::make_shared<ompl::base::SE3StateSpace>();
+        ompl::base::RealVectorBounds bounds(3);
+        for (int a = 0; a < 3; ++a)
+        {
+            bounds.setLow(a, env.scene().workspace.min()[a]);
+            bounds.setHigh(a, env.scene().workspace.max()[a]);
+        }
+        space->setBounds(bounds);
+        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+        si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, env.collisionWorld(body)));
+        si->setup();
+        space->setLongestValidSegmentFraction(env.longestValidSegment(body) / space->getMaximumExtent());
+        si->setup();
+        return si;
+    }
+
+    PathPlanningQueryPtr QueryConstructor::construct(const ActionSpec &action, const ompl::base::SpaceInformationPtr &si,
+                                                     std::uint_fast32_t seed) const
+    {
+        const Scene &scene = env_.scene();
+        const RigidBody *body = scene.body(action.object);
+        if (!body)
+            throw InputError(action.where, "action '" + action.id + "': no body named '" + action.object + "'");
+        if (!body->movable)
+            throw InputError(action.where, "action '" + action.id + "': body '" + action.object + "' is fixed, not movable");
+        if (!scene.body(action.reference) && !scene.place(action.reference))
+            throw InputError(action.where, "action '" + action.id + "': no body or place named '" + action.reference + "'");
+
+        auto q = std::make_shared<PathPlanningQuery>(si);
+        q->action = action;
+        q->object = action.object;
+        q->start = body->pose;
+
+        const auto places = kb_.query("goal_place(" + action.id + ", ?p)");
+        if (places.empty())
+        {
+            std::string tried;
+            for (const auto &p : scene.places)
+                if (p.kind == Place::Kind::Hole && p.body == action.reference)
+                {
+                    const Clearance *c = env_.clearance(action.object, p.name);
+                    tried += (tried.empty() ? "" : ", ") + p.name + " (" + p.shape +
+                             (c ? ", clearance " + std::to_string(c->section * 1e3) + " mm" : std::string()) + ")";
+                }
+            throw InputError(action.where, "action '" + action.id + "': " + action.identity + " " + action.object + " (" +
+                                               body->shape + ") into " + action.reference + ": no goal place fits" +
+                                               (tried.empty() ? std::string(" (the reference has no holes)")
+                                                              : " (tried " + tried + ")"));
+        }
+        if (places.size() > 1)
+        {
+            std::string list;
+            for (const auto &a : places)
+                list += (list.empty() ? "" : ", ") + a[0].second.str();
+            throw InputError(action.where, "action '" + action.id + "': the rules give several goal places (" + list +
+                                               "); add a spatial constraint that selects one");
+        }
+        q->goalPlace = places[0][0].second.str();
+        const Place *goal = scene.place(q->goalPlace);
+        if (!goal || goal->kind != Place::Kind::Hole)
+            throw InputError(action.where, "action '" + action.id + "': goal place '" + q->goalPlace +
+                                               "' is not the inside of a hole; only insertions are supported");
+        for (std::size_t i = 0; i < scene.places.size(); ++i)
+            if (scene.places[i].name == q->goalPlace)
+                q->goalPlaceIndex = static_cast<int>(i);
+        try
+        {
+            q->goalPlaceProof = kb_.why("goal_place(" + action.id + ", " + q->goalPlace + ")");
+        }
+        catch (const std::exception &)
+        {
+        }
+
+        auto bodyVector = [&](const std::string &element) -> std::optional<Eigen::Vector3d> {
+            if (element == "pointing_direction")
+                return body->elements.pointingDirection;
+            if (element == "symmetric_vector")
+                return body->elements.symmetricVector;
+            if (element == "central_axis")
+                return body->elements.centralAxis;
+            if (element == "opening_direction")
+                return body->elements.openingDirection;
+            return std::nullopt;
+        };
+        for (const char *rel : {"against", "same_direction"})
+            for (const auto &a : kb_.query(std::string(rel) + "(" + action.id + ", ?e, ?v)"))
+            {
+                GeometricConstraint c;
+                c.relation = rel;
+                c.element = a[0].second.str();
+                const auto bv = bodyVector(c.element);
+                if (!bv)
+                    throw InputError(body->where, "body '" + body->name + "': the rules constrain its " + c.element +
+                                                      ", which the scene does not define (add it under 'elements')");
+                c.bodyVector = bv->normalized();
+                c.targetVector = toEigen(a[1].second).normalized();
+                c.worldVector = c.relation == "against" ? Eigen::Vector3d(-c.targetVector) : c.targetVector;
+                q->constraints.push_back(c);
+            }
+
+        // Goal region: on the hole's axis, aligned as the constraints say.
+        const Clearance *clear = env_.clearance(action.object, q->goalPlace);
+        q->clearance = clear ? clear->section : 0.0;
+        InsertionRegion &r = q->region;
+        r.openingCenter = goal->openingCenter();
+        r.into = -goal->openingDirection();
+        const Eigen::Vector3d p = body->elements.pointingDirection.value_or(-Eigen::Vector3d::UnitZ()).normalized();
+        double lead = -1e300;
+        for (const auto &v : body->mesh.vertices)
+            lead = std::max(lead, v.dot(p));
+        r.leadBody = p * lead;
+        const double holeDepth = goal->zMax - goal->zMin;
+        const double bodyLength = std::max(body->length, 1e-3);
+        r.maxDepth = std::min(holeDepth, bodyLength) * 0.9;
+        r.minDepth = std::min(holeDepth, bodyLength) * 0.5;
+        r.tolerance = std::max(q->clearance, 1e-4);
+        r.angleTolerance = std::max(q->clearance / std::max(body->mesh.radius(), 1e-3), 1e-3);
+
+        int primaryIndex = -1, secondaryIndex = -1;
+        for (std::size_t i = 0; i < q->constraints.size(); ++i)
+        {
+            const auto &c = q->constraints[i];
+            if (c.element == "pointing_direction" && primaryIndex < 0)
+                primaryIndex = static_cast<int>(i);
+            else if (c.element == "symmetric_vector" && secondaryIndex < 0)
+                secondaryIndex = static_cast<int>(i);
+        }
+        if (primaryIndex < 0)
+        {
+            // Without an Against constraint the body still has to enter along the hole's axis.
+            q->constraints.push_back({"against", "pointing_direction", p, -r.into, r.into});
+            primaryIndex = static_cast<int>(q->constraints.size()) - 1;
+        }
+        const GeometricConstraint *primary = &q->constraints[primaryIndex];
+        const GeometricConstraint *secondary = secondaryIndex >= 0 ? &q->constraints[secondaryIndex] : nullptr;
+        r.orientation.primary = {primary->bodyVector, primary->worldVector};
+        const int order = body->section ? body->section->symmetryOrder() : 1;
+        r.orientation.symmetryOrder = static_cast<unsigned>(order);
+        if (secondary && order != 0)
+        {
+            Eigen::Vector3d target = secondary->worldVector;
+            if (clear)
+                target = Eigen::AngleAxisd(clear->roll, goal->openingDirection()) * target;
+            r.orientation.secondary = samplers::AxisConstraint{secondary->bodyVector, target};
+        }
+
+        try
+        {
+            for (const auto &a : kb_.query("complexity(?p, ?c)"))
+                q->placeComplexity[a[0].second.str()] = a[1].second.str();
+            for (const auto &a : kb_.query("has_congestion(?p, ?c)"))
+                q->placeCongestion[a[0].second.str()] = a[1].second.str();
+        }
+        catch (const std::exception &)
+        {
+            // a knowledge base without these relations: every place costs the same
+        }
+
+        // Start, goal, topological path.
+        const ompl::base::StateSpacePtr &space = si->getStateSpace();
+        ompl::base::State *start = space->allocState();
+        poseToState(q->start, start);
+        if (!si->isValid(start))
+        {
+            space->freeState(start);
+            throw InputError(body->where, "body '" + body->name + "': the start pose is in collision or outside the workspace");
+        }
+        q->addStartState(start);
+        space->freeState(start);
+        auto goalRegion = std::make_shared<InsertionGoal>(si, r, seed);
+        ompl::base::State *probe = space->allocState();
+        const bool anyValid = goalRegion->sampleValid(probe, 2000);
+        space->freeState(probe);
+        if (!anyValid)
+            throw InputError(action.where, "action '" + action.id + "': no collision-free goal configuration of " +
+                                               action.object + " in " + q->goalPlace + " (2000 aligned samples tried)");
+        q->setGoal(goalRegion);
+        q->startPlaceIndex = env_.freeSpace().placeAt(q->start.translation());
+        q->topologicalPath = env_.freeSpace().topologicalPath(q->start.translation(), q->startPlaceIndex,
+                                                              r.openingCenter + r.into * r.maxDepth, q->goalPlaceIndex,
+                                                              [](int) { return 1.0; });
+        return q;
+    }
+}  // namespace ompl_semantic
