@@ -98,9 +98,7 @@ namespace ompl_semantic::cli
             auto path = std::static_pointer_cast<ompl::geometric::PathGeometric>(query->getSolutionPath());
             length = path->length();
             states = path->getStateCount();
-            auto fine = makeSpaceInformation(*env, action.object);
-            fine->getStateSpace()->setLongestValidSegmentFraction(si->getStateSpace()->getLongestValidSegmentFraction() / 10.0);
-            fine->setup();
+            auto fine = makeSpaceInformation(*env, action.object, env->motionResolution() / 10.0);
             revalidated = true;
             for (std::size_t k = 0; k < path->getStateCount() && revalidated; ++k)
                 revalidated = fine->isValid(path->getState(k));

@@ -225,3 +225,99 @@ namespace ompl_semantic
         return world_->distance(stateToPose(state));
     }
 }  // namespace ompl_semantic
+
+namespace ompl_semantic
+{
+    ClearanceMotionValidator::ClearanceMotionValidator(const ompl::base::SpaceInformationPtr &si,
+                                                       std::shared_ptr<const CollisionWorld> world, double resolution)
+      : ompl::base::MotionValidator(si), world_(std::move(world)), resolution_(resolution),
+        radius_(world_->moving().mesh.radius())
+    {
+    }
+
+    double ClearanceMotionValidator::validUntil(const ompl::base::State *s1, const ompl::base::State *s2, bool &valid) const
+    {
+        valid = true;
+        const Eigen::Isometry3d a = stateToPose(s1), b = stateToPose(s2);
+        const double dp = (b.translation() - a.translation()).norm();
+        const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+        const double theta = qa.angularDistance(qb);
+        const double sweep = dp + radius_ * theta;  // largest displacement of any point over the whole motion
+        if (!si_->isValid(s2))
+        {
+            ++invalid_;
+            return 0.0;
+        }
+        if (sweep <= 0.0)
+        {
+            if (valid)
+                ++valid_;
+            return valid ? 1.0 : 0.0;
+        }
+        ompl::base::State *s = si_->allocState();
+        const double minStep = resolution_ / sweep;
+        double t = 0.0, lastOk = 0.0;
+        bool ok = true;
+        // Near an obstacle the distance only confirms the finest step: skip the (costlier) distance query for a
+        // while there and rely on collision checks at the finest step, which is the discrete guarantee.
+        int skipDistance = 0;
+        double step = minStep;
+        while (true)
+        {
+            si_->getStateSpace()->interpolate(s1, s2, t, s);
+            if (!si_->isValid(s))
+            {
+                ok = false;
+                break;
+            }
+            if (skipDistance > 0)
+            {
+                --skipDistance;
+                step = minStep;
+            }
+            else
+            {
+                const double d = world_->distance(stateToPose(s));
+                step = std::max(minStep, d / sweep);
+                if (d < 4.0 * resolution_)
+                    skipDistance = 64;
+            }
+            lastOk = t;
+            if (t >= 1.0)
+                break;
+            t = std::min(1.0, t + step);
+        }
+        si_->freeState(s);
+        if (!ok)
+        {
+            valid = false;
+            return lastOk;
+        }
+        if (valid)
+            ++valid_;
+        else
+            ++invalid_;
+        return valid ? 1.0 : lastOk;
+    }
+
+    bool ClearanceMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
+    {
+        bool valid = false;
+        validUntil(s1, s2, valid);
+        return valid;
+    }
+
+    bool ClearanceMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                                               std::pair<ompl::base::State *, double> &lastValid) const
+    {
+        bool valid = false;
+        const double t = validUntil(s1, s2, valid);
+        if (!valid)
+        {
+            lastValid.second = t;
+            if (lastValid.first)
+                si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
+        }
+        return valid;
+    }
+}  // namespace ompl_semantic

@@ -364,6 +364,32 @@ namespace ompl_semantic
             space->setStateSamplerAllocator([alloc, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
                 return std::make_shared<CountingSampler>(s, alloc(s), counter);
             });
+            if (goalStep && options_.keyConfigurations)
+            {
+                // From a key configuration the insertion is a straight motion along the hole's axis: try it first.
+                const Eigen::Isometry3d from = stateToPose(current.get());
+                ob::ScopedState<> end(space);
+                bool direct = false;
+                for (double f : {0.9, 0.7, 0.5})
+                {
+                    const double depth = q->region.minDepth + f * (q->region.maxDepth - q->region.minDepth);
+                    poseToState(q->region.pose(depth, Eigen::Quaterniond(from.linear())), end.get());
+                    if (goal->isSatisfied(end.get()) && si_->isValid(end.get()) && si_->checkMotion(current.get(), end.get()))
+                    {
+                        direct = true;
+                        break;
+                    }
+                    if (ptc)
+                        break;
+                }
+                if (direct)
+                {
+                    result->append(end.get());
+                    properties_[label + " time REAL"] = std::to_string(seconds(t));
+                    stepReports_.push_back(label + ": straight insertion into " + q->goalPlace + " from the key configuration");
+                    continue;
+                }
+            }
             auto sub = std::make_shared<ob::ProblemDefinition>(si_);
             sub->addStartState(current.get());
             sub->setGoal(goal);

@@ -136,7 +136,7 @@ namespace ompl_semantic
         return kb;
     }
 
-    ompl::base::SpaceInformationPtr makeSpaceInformation(const Environment &env, const std::string &body)
+    ompl::base::SpaceInformationPtr makeSpaceInformation(const Environment &env, const std::string &body, double resolution)
     {
         auto space = std::make_shared<ompl::base::SE3StateSpace>();
         ompl::base::RealVectorBounds bounds(3);
@@ -147,9 +147,11 @@ namespace ompl_semantic
         }
         space->setBounds(bounds);
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-        si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, env.collisionWorld(body)));
-        si->setup();
+        auto world = env.collisionWorld(body);
+        si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, world));
+        space->setup();
         space->setLongestValidSegmentFraction(env.longestValidSegment(body) / space->getMaximumExtent());
+        si->setMotionValidator(std::make_shared<ClearanceMotionValidator>(si, world, resolution > 0 ? resolution : env.motionResolution()));
         si->setup();
         return si;
     }

@@ -99,3 +99,33 @@ namespace ompl_semantic
     Eigen::Isometry3d stateToPose(const ompl::base::State *state);
     void poseToState(const Eigen::Isometry3d &pose, ompl::base::State *state);
 }  // namespace ompl_semantic
+
+#include <ompl/base/MotionValidator.h>
+
+namespace ompl_semantic
+{
+    /** \brief Motion validation by conservative advancement: at each checked state the FCL distance d to the
+        obstacles bounds how far the body may move before it can touch one, so the next check is placed where
+        no point of the body has moved more than max(d, resolution). Far from obstacles a motion costs a few
+        distance queries; near them the step falls to \a resolution, the same guarantee as OMPL's discrete
+        validator at that step (no point moves more than \a resolution between two checks). Interpolation is
+        the SE(3) space's (linear position, slerp rotation); a point at radius r moves at most
+        |dp| + r * theta over the motion. Thread-safe. */
+    class ClearanceMotionValidator : public ompl::base::MotionValidator
+    {
+    public:
+        ClearanceMotionValidator(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionWorld> world,
+                                 double resolution);
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override;
+        double resolution() const { return resolution_; }
+
+    private:
+        /** Largest t in [0, 1] up to which the motion is valid; 1 if the whole motion is. */
+        double validUntil(const ompl::base::State *s1, const ompl::base::State *s2, bool &valid) const;
+        std::shared_ptr<const CollisionWorld> world_;
+        double resolution_;
+        double radius_;
+    };
+}  // namespace ompl_semantic

@@ -25,9 +25,11 @@ namespace ompl_semantic
     datalog::KnowledgeBase buildKnowledge(const Environment &env, const std::vector<ActionSpec> &actions,
                                           const std::vector<std::string> &extraFiles = {});
 
-    /** \brief The SE(3) space of a free-flying body in the scene's workspace, with the validity checker and
-        the motion resolution set from the scene's clearance. */
-    ompl::base::SpaceInformationPtr makeSpaceInformation(const Environment &env, const std::string &body);
+    /** \brief The SE(3) space of a free-flying body in the scene's workspace, with the FCL validity checker,
+        the longest valid segment set from the scene's clearance, and a ClearanceMotionValidator whose finest
+        step is \a resolution (metres of motion of any point; 0: the environment's motion resolution). */
+    ompl::base::SpaceInformationPtr makeSpaceInformation(const Environment &env, const std::string &body,
+                                                         double resolution = 0.0);
 
     /** \brief The Path Planning Query Constructor (PPQC, paper 3.4): turns a primitive action into a
         PathPlanningQuery from the Datalog results (goal place, Against / SameDirection constraints), the

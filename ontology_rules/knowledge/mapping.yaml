@@ -1,0 +1,143 @@
+doc: >
+  The spatial-to-geometric constraint mapping (Zhao et al. 2022, sections 3.4 and 4.3, Fig. 16),
+  written once for every shape: the paper needed one SWRL rule per shape, here the shape is a
+  variable that must be equal on both sides. Also: the goal place of an action, and the complexity
+  (free / narrow) of places inferred from clearances.
+
+  Output vocabulary (all keyed by the primitive action ?a):
+    goal_place(?a, ?p)                         the place the manipulated object must reach
+    geometric_constraint(?a, ?rel, ?e, ?v)     ?rel in {against, same_direction}; ?e is the object's
+                                               own element (pointing_direction | symmetric_vector),
+                                               which the planner rotates; ?v the world vec3 target
+    against(?a, ?e, ?v), same_direction(?a, ?e, ?v)   the same, one predicate per relation
+    complexity(?p, free | narrow)              annotated_complexity wins over the inferred value
+imports:
+  - envon.yaml
+  - actions.yaml
+
+relations:
+  - "narrow_clearance_threshold(metres: number)"
+  - "goal_place(action: id, place: id)"
+  - "geometric_constraint(action: id, relation: id, element: id, target: vec3)"
+  - "against(action: id, element: id, target: vec3)"
+  - "same_direction(action: id, element: id, target: vec3)"
+  - "object_element(action: id, element: id, current: vec3)"
+  - "rejected_hole(action: id, place: id, reason: id)"
+  - "min_clearance(place: id, metres: number)"
+
+facts:
+  - narrow_clearance_threshold(0.005)   # a place is narrow when the best-fitting body has < 5 mm radial clearance
+
+rules:
+  # ---- goal place ----
+  - id: candidate_hole
+    doc: the holes of the reference body of an insert action
+    rule: candidate_hole(?a, ?p) :- action_identity(?a, insert), reference_geometry(?a, ?b), has_space_in_container(?b, ?p).
+  - id: goal_place_hole
+    doc: insert into a body - the hole of the same shape into which the object fits
+    rule: >-
+      goal_place(?a, ?p) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o),
+      has_shape(?o, ?s), has_shape(?p, ?s), radial_clearance(?o, ?p, ?c), ?c > 0.
+  - id: goal_place_given
+    doc: the reference geometry is itself a place
+    rule: goal_place(?a, ?p) :- reference_geometry(?a, ?p), instance_of(?p, Place).
+  - has_goal_place(?a) :- goal_place(?a, _).
+  - id: rejected_shape
+    rule: rejected_hole(?a, ?p, shape_mismatch) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), not same_shape(?o, ?p).
+  - id: rejected_clearance
+    rule: rejected_hole(?a, ?p, too_small) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), same_shape(?o, ?p), radial_clearance(?o, ?p, ?c), ?c <= 0.
+  - id: rejected_unknown
+    rule: rejected_hole(?a, ?p, no_clearance) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), same_shape(?o, ?p), not has_clearance(?o, ?p).
+  - same_shape(?o, ?p) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), has_shape(?o, ?s), has_shape(?p, ?s).
+  - has_clearance(?o, ?p) :- radial_clearance(?o, ?p, _).
+  - id: tried_holes
+    rule: tried_holes(?a, ?l) :- ?l = list ?p { candidate_hole(?a, ?p) }.
+  - has_candidate_hole(?a) :- candidate_hole(?a, _).
+
+  # ---- the place a spatial constraint refers to ----
+  - id: constraint_place_given
+    rule: constraint_place(?a, ?o, ?p) :- spatial_constraint(?a, ?r, ?o, ?p), instance_of(?p, Place).
+  - id: constraint_place_goal
+    doc: a constraint relative to a body refers to the action's goal place inside that body
+    rule: >-
+      constraint_place(?a, ?o, ?p) :- spatial_constraint(?a, ?r, ?o, ?b), not instance_of(?b, Place),
+      goal_place(?a, ?p), hole_of(?p, ?b).
+
+  # ---- PointTo(O, B): O's pointing direction against the opening direction of the place / of B ----
+  - id: point_to_place
+    rule: >-
+      geometric_constraint(?a, against, pointing_direction, ?v) :- spatial_constraint(?a, point_to, ?o, ?b),
+      has_pointing_direction(?o, _), constraint_place(?a, ?o, ?p), has_opening_direction(?p, ?v).
+  - id: point_to_body
+    doc: no place with an opening direction - use the reference body's own opening direction
+    rule: >-
+      geometric_constraint(?a, against, pointing_direction, ?v) :- spatial_constraint(?a, point_to, ?o, ?b),
+      has_pointing_direction(?o, _), not place_has_opening(?a, ?o), has_opening_direction(?b, ?v).
+  - place_has_opening(?a, ?o) :- constraint_place(?a, ?o, ?p), has_opening_direction(?p, _).
+
+  # ---- ShapeAligned(O, B), Fig. 16 written once for all shapes ----
+  - id: shape_aligned_against
+    doc: the object's pointing direction against the place's opening direction (Vector1 Against Vector2)
+    rule: >-
+      geometric_constraint(?a, against, pointing_direction, ?v) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
+      constraint_place(?a, ?o, ?p), has_shape(?o, ?s), has_shape(?p, ?s),
+      has_pointing_direction(?o, _), has_opening_direction(?p, ?v).
+  - id: shape_aligned_same_direction
+    doc: the symmetric vectors in the same direction (Vector3 SameDirection Vector4); fixes the rotation about the axis
+    rule: >-
+      geometric_constraint(?a, same_direction, symmetric_vector, ?w) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
+      constraint_place(?a, ?o, ?p), has_shape(?o, ?s), has_shape(?p, ?s),
+      has_symmetric_vector(?o, _), has_symmetric_vector(?p, ?w).
+  - against(?a, ?e, ?v) :- geometric_constraint(?a, against, ?e, ?v).
+  - same_direction(?a, ?e, ?v) :- geometric_constraint(?a, same_direction, ?e, ?v).
+  - id: object_pointing
+    doc: the current world vector of each constrained object element
+    rule: object_element(?a, pointing_direction, ?u) :- geometric_constraint(?a, ?r, pointing_direction, _), manipulated_object(?a, ?o), has_pointing_direction(?o, ?u).
+  - id: object_symmetric
+    rule: object_element(?a, symmetric_vector, ?u) :- geometric_constraint(?a, ?r, symmetric_vector, _), manipulated_object(?a, ?o), has_symmetric_vector(?o, ?u).
+  - ppqd_goal_place(?a, ?p) :- ppqd_object(?a, ?o), goal_place(?a, ?p).
+
+  # ---- complexity of places ----
+  - id: min_clearance
+    doc: the smallest positive radial clearance of any movable body into the place
+    rule: min_clearance(?p, ?m) :- ?m = min ?c { radial_clearance(?o, ?p, ?c), has_mobility(?o, movable), ?c > 0 }.
+  - id: narrow_by_clearance
+    rule: narrow_by_clearance(?p) :- min_clearance(?p, ?m), narrow_clearance_threshold(?t), ?m < ?t.
+  - id: inferred_narrow
+    rule: inferred_complexity(?p, narrow) :- narrow_by_clearance(?p).
+  - id: inferred_free
+    rule: inferred_complexity(?p, free) :- instance_of(?p, Area), not narrow_by_clearance(?p).
+  - id: complexity_annotated
+    rule: complexity(?p, ?c) :- annotated_complexity(?p, ?c).
+  - id: complexity_inferred
+    rule: complexity(?p, ?c) :- inferred_complexity(?p, ?c), not has_annotated_complexity(?p).
+  - has_annotated_complexity(?p) :- annotated_complexity(?p, _).
+  - goal_count(?a, ?n) :- ?n = count { goal_place(?a, ?p) }.
+  - goal_list(?a, ?l) :- ?l = list ?p { goal_place(?a, ?p) }.
+  - has_pointing(?o) :- has_pointing_direction(?o, _).
+
+constraints:
+  - id: insert_without_goal_place
+    severity: error
+    message: "insert {?o} into {?b}: no hole of {?b} fits {?o} (tried {?tried})"
+    deny: "action_identity(?a, insert), manipulated_object(?a, ?o), reference_geometry(?a, ?b), not has_goal_place(?a), tried_holes(?a, ?tried)"
+  - id: insert_into_body_without_hole
+    severity: error
+    message: "insert {?o} into {?b}: {?b} is not a place and has no hole (has_space_in_container)"
+    deny: "action_identity(?a, insert), manipulated_object(?a, ?o), reference_geometry(?a, ?b), not has_goal_place(?a), not has_candidate_hole(?a)"
+  - id: rejected_hole
+    severity: warning
+    message: "insert {?o}: hole {?p} of {?b} rejected ({?why})"
+    deny: "action_identity(?a, insert), manipulated_object(?a, ?o), reference_geometry(?a, ?b), not has_goal_place(?a), rejected_hole(?a, ?p, ?why)"
+  - id: several_goal_places
+    severity: warning
+    message: "action {?a}: several goal places fit ({?l}); the query constructor picks one"
+    deny: "goal_count(?a, ?n), ?n > 1, goal_list(?a, ?l)"
+  - id: point_to_without_pointing_direction
+    severity: warning
+    message: "action {?a}: {?r} constrains {?o}, which has no pointing direction; no Against constraint is derived"
+    deny: "spatial_constraint(?a, ?r, ?o, ?b), ?r = point_to, not has_pointing(?o)"
+
+queries:
+  - goal_place(?action, ?place)
+  - geometric_constraint(?action, ?relation, ?element, ?target)

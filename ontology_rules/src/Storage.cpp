@@ -1,0 +1,276 @@
+// Compact fact storage: flat tuples of interned 32-bit value ids, an open-addressing hash set per
+// relation and lazily built hash indexes on bound argument positions.
+#include <algorithm>
+#include <cstdlib>
+#include <new>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
+#include "Impl.h"
+
+namespace ompl_semantic::datalog::detail
+{
+    static constexpr std::size_t bigThreshold = std::size_t(4) << 20;
+    static constexpr std::size_t hugePage = std::size_t(2) << 20;
+
+    void *bigAllocate(std::size_t bytes)
+    {
+#ifdef __linux__
+        if (bytes >= bigThreshold)
+        {
+            std::size_t len = (bytes + hugePage - 1) / hugePage * hugePage;
+            void *p = mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+            if (p == MAP_FAILED)
+                throw std::bad_alloc();
+            madvise(p, len, MADV_HUGEPAGE);
+            return p;
+        }
+#endif
+        void *p = std::malloc(bytes ? bytes : 1);
+        if (!p)
+            throw std::bad_alloc();
+        return p;
+    }
+
+    void bigDeallocate(void *p, std::size_t bytes)
+    {
+#ifdef __linux__
+        if (bytes >= bigThreshold)
+        {
+            munmap(p, (bytes + hugePage - 1) / hugePage * hugePage);
+            return;
+        }
+#endif
+        std::free(p);
+    }
+
+    const char *typeName(Type t)
+    {
+        switch (t)
+        {
+            case Type::Any:
+                return "any";
+            case Type::Id:
+                return "id";
+            case Type::String:
+                return "string";
+            case Type::Number:
+                return "number";
+            case Type::Vec3:
+                return "vec3";
+        }
+        return "?";
+    }
+
+    bool valueHasType(const Value &v, Type t)
+    {
+        switch (t)
+        {
+            case Type::Any:
+                return true;
+            case Type::Id:
+                return v.isSymbol();
+            case Type::String:
+                return v.isString();
+            case Type::Number:
+                return v.isNumber();
+            case Type::Vec3:
+                return v.isVec3();
+        }
+        return false;
+    }
+
+    static inline bool sameTuple(const std::uint32_t *a, const std::uint32_t *b, std::uint32_t n)
+    {
+        for (std::uint32_t i = 0; i < n; ++i)
+            if (a[i] != b[i])
+                return false;
+        return true;
+    }
+
+    std::uint32_t Relation::find(const std::uint32_t *t) const
+    {
+        if (table.empty())
+            return NONE;
+        std::uint64_t h = hashTuple(t, arity);
+        std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
+        std::size_t mask = table.size() - 1;
+        for (std::size_t pos = h & mask;; pos = (pos + 1) & mask)
+        {
+            std::uint64_t e = table[pos];
+            if (e == 0)
+                return NONE;
+            if (static_cast<std::uint32_t>(e >> 32) == h32)
+            {
+                std::uint32_t id = static_cast<std::uint32_t>(e) - 1;
+                if (sameTuple(tuple(id), t, arity))
+                    return id;
+            }
+        }
+    }
+
+    void Relation::grow()
+    {
+        std::size_t cap = table.empty() ? 16 : table.size() * 2;
+        BigVector<std::uint64_t> nt(cap, 0);
+        std::size_t mask = cap - 1;
+        for (std::uint64_t e : table)
+        {
+            if (e == 0)
+                continue;
+            std::uint32_t id = static_cast<std::uint32_t>(e) - 1;
+            std::uint64_t h = hashTuple(tuple(id), arity);
+            std::size_t pos = h & mask;
+            while (nt[pos] != 0)
+                pos = (pos + 1) & mask;
+            nt[pos] = e;
+        }
+        table.swap(nt);
+    }
+
+    void Relation::reserve(std::size_t n)
+    {
+        while ((std::size_t(count) + n) * 2 > table.size())
+            grow();
+        if (data.capacity() < (std::size_t(count) + n) * arity)
+            data.reserve(std::max(data.capacity() * 2, (std::size_t(count) + n) * arity));
+    }
+
+    std::uint32_t Relation::insert(const std::uint32_t *t)
+    {
+        reserve(1);
+        return insertHashed(t, hashTuple(t, arity));
+    }
+
+    std::uint32_t Relation::insertHashed(const std::uint32_t *t, std::uint64_t h)
+    {
+        std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
+        std::size_t mask = table.size() - 1;
+        std::size_t pos = h & mask;
+        for (;; pos = (pos + 1) & mask)
+        {
+            std::uint64_t e = table[pos];
+            if (e == 0)
+                break;
+            if (static_cast<std::uint32_t>(e >> 32) == h32 && sameTuple(tuple(static_cast<std::uint32_t>(e) - 1), t, arity))
+                return NONE;
+        }
+        std::uint32_t id = count++;
+        data.insert(data.end(), t, t + arity);
+        table[pos] = (std::uint64_t(h32) << 32) | (std::uint64_t(id) + 1);
+        return id;
+    }
+
+    Index *Relation::index(std::uint32_t mask)
+    {
+        auto &p = indexes[mask];
+        if (!p)
+        {
+            p = std::make_unique<Index>();
+            for (std::uint32_t i = 0; i < arity && i < 32; ++i)
+                if (mask & (1u << i))
+                    p->cols.push_back(i);
+        }
+        return p.get();
+    }
+
+    static inline std::uint64_t hashKeyOf(const std::uint32_t *t, const std::vector<std::uint32_t> &cols)
+    {
+        std::uint32_t key[32];
+        for (std::size_t k = 0; k < cols.size(); ++k)
+            key[k] = t[cols[k]];
+        return hashTuple(key, cols.size());
+    }
+
+    void Index::grow(const Relation &r)
+    {
+        std::size_t cap = table.empty() ? 16 : table.size() * 2;
+        BigVector<std::uint64_t> nt(cap, 0);
+        std::size_t mask = cap - 1;
+        for (std::uint64_t e : table)
+        {
+            if (e == 0)
+                continue;
+            std::uint32_t head = static_cast<std::uint32_t>(e) - 1;
+            std::uint64_t h = hashKeyOf(r.tuple(head), cols);
+            std::size_t pos = h & mask;
+            while (nt[pos] != 0)
+                pos = (pos + 1) & mask;
+            nt[pos] = e;
+        }
+        table.swap(nt);
+    }
+
+    void Index::catchUp(const Relation &r)
+    {
+        if (upTo >= r.count)
+            return;
+        next.resize(r.count, NONE);
+        for (std::uint32_t t = upTo; t < r.count; ++t)
+        {
+            if ((used + 1) * 2 > table.size())
+                grow(r);
+            const std::uint32_t *tp = r.tuple(t);
+            std::uint64_t h = hashKeyOf(tp, cols);
+            std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
+            std::size_t mask = table.size() - 1;
+            std::size_t pos = h & mask;
+            for (;; pos = (pos + 1) & mask)
+            {
+                std::uint64_t e = table[pos];
+                if (e == 0)
+                {
+                    table[pos] = (std::uint64_t(h32) << 32) | (std::uint64_t(t) + 1);
+                    ++used;
+                    break;
+                }
+                if (static_cast<std::uint32_t>(e >> 32) != h32)
+                    continue;
+                std::uint32_t head = static_cast<std::uint32_t>(e) - 1;
+                const std::uint32_t *hp = r.tuple(head);
+                bool same = true;
+                for (std::uint32_t c : cols)
+                    if (hp[c] != tp[c])
+                    {
+                        same = false;
+                        break;
+                    }
+                if (!same)
+                    continue;
+                next[t] = head;
+                table[pos] = (std::uint64_t(h32) << 32) | (std::uint64_t(t) + 1);
+                break;
+            }
+        }
+        upTo = r.count;
+    }
+
+    std::uint32_t Index::find(const Relation &r, const std::uint32_t *key) const
+    {
+        if (table.empty())
+            return NONE;
+        std::uint64_t h = hashTuple(key, cols.size());
+        std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
+        std::size_t mask = table.size() - 1;
+        for (std::size_t pos = h & mask;; pos = (pos + 1) & mask)
+        {
+            std::uint64_t e = table[pos];
+            if (e == 0)
+                return NONE;
+            if (static_cast<std::uint32_t>(e >> 32) != h32)
+                continue;
+            std::uint32_t head = static_cast<std::uint32_t>(e) - 1;
+            const std::uint32_t *hp = r.tuple(head);
+            bool same = true;
+            for (std::size_t k = 0; k < cols.size(); ++k)
+                if (hp[cols[k]] != key[k])
+                {
+                    same = false;
+                    break;
+                }
+            if (same)
+                return head;
+        }
+    }
+}  // namespace ompl_semantic::datalog::detail

@@ -1,0 +1,4 @@
+imports:
+  - err_import_cycle.yaml
+facts:
+  - b(x)

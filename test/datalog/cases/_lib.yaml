@@ -1,0 +1,2 @@
+facts:
+  - lib_fact(one)

@@ -1,0 +1,4 @@
+imports:
+  - _cycle_b.yaml
+facts:
+  - a(x)

@@ -1,0 +1,4 @@
+facts:
+  - edge(a, b)
+  - [unclosed
+rules: x

@@ -1,0 +1,207 @@
+// The C++ API of the engine: values, programmatic facts with source labels, host predicates,
+// queries, proofs, limits and error reporting.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+
+#include "ompl_semantic/ontology_rules/KnowledgeBase.h"
+
+using namespace ompl_semantic::datalog;
+
+namespace
+{
+    std::string dump(const KnowledgeBase &kb)
+    {
+        std::string s;
+        for (const auto &d : kb.diagnostics())
+            s += d.str() + "\n";
+        return s;
+    }
+}  // namespace
+
+TEST(Value, FormatsAndOrders)
+{
+    EXPECT_EQ(Value::symbol("pen1").str(), "pen1");
+    EXPECT_EQ(Value::string("a \"b\"").str(), "\"a \\\"b\\\"\"");
+    EXPECT_EQ(Value::number(0.005).str(), "0.005");
+    EXPECT_EQ(Value::number(300).str(), "300");
+    EXPECT_EQ(Value::number(-0.0).str(), "0");
+    EXPECT_EQ(Value::vec3(0, -0.5, 1).str(), "[0, -0.5, 1]");
+    EXPECT_TRUE(Value::symbol("z") < Value::string("a"));
+    EXPECT_TRUE(Value::string("z") < Value::number(-1));
+    EXPECT_TRUE(Value::number(2) < Value::number(10));
+    EXPECT_TRUE(Value::number(10) < Value::vec3(0, 0, 0));
+    EXPECT_EQ(Value::number(-0.0), Value::number(0.0));
+}
+
+TEST(Diagnostic, Formats)
+{
+    Diagnostic d{Diagnostic::Severity::Error, {"rules/mapping.yaml", 12, 5}, "shape_aligned", "bad"};
+    EXPECT_EQ(d.str(), "rules/mapping.yaml:12:5: error: bad [shape_aligned]");
+    d.severity = Diagnostic::Severity::Warning;
+    d.ruleId.clear();
+    d.location = {"scene:pen1"};
+    EXPECT_EQ(d.str(), "scene:pen1: warning: bad");
+}
+
+TEST(KnowledgeBase, ProgrammaticFactsCarryTheirSource)
+{
+    KnowledgeBase kb;
+    kb.loadString("relations:\n  - \"edge(a: id, b: id)\"\nrules:\n  - id: r1\n    rule: reach(?x, ?y) :- edge(?x, ?y).\n"
+                  "  - id: r2\n    rule: reach(?x, ?z) :- reach(?x, ?y), edge(?y, ?z).\n",
+                  "mem.yaml");
+    kb.addFact("edge", {Value::symbol("a"), Value::symbol("b")}, "scene:pen1");
+    kb.addFact("edge", {Value::symbol("b"), Value::symbol("c")});
+    kb.evaluate();
+    ASSERT_FALSE(kb.hasErrors()) << dump(kb);
+    EXPECT_EQ(kb.derivedFactCount(), 3u);
+    EXPECT_EQ(kb.why("reach(a, c)"), "reach(a, c)  [rule r2 at mem.yaml:7:11]\n"
+                                     "  reach(a, b)  [rule r1 at mem.yaml:5:11]\n"
+                                     "    edge(a, b)  [fact from scene:pen1]\n"
+                                     "  edge(b, c)  [fact from C++]\n");
+    ProofNode p = kb.proof("reach(a, c)");
+    EXPECT_EQ(p.ruleId, "r2");
+    EXPECT_EQ(p.location.line, 7);
+    ASSERT_EQ(p.children.size(), 2u);
+    EXPECT_EQ(p.children[0].children.at(0).location.file, "scene:pen1");
+    EXPECT_TRUE(p.children[1].ruleId.empty());
+    EXPECT_THROW(kb.why("reach(c, a)"), DatalogError);
+    EXPECT_THROW(kb.why("reach(?x, a)"), DatalogError);
+
+    // re-evaluation after adding facts starts from the base facts
+    kb.addFact("edge", {Value::symbol("c"), Value::symbol("d")});
+    kb.evaluate();
+    EXPECT_EQ(kb.query("reach(a, ?y)").size(), 3u);
+    EXPECT_EQ(kb.derivedFactCount(), 6u);
+}
+
+TEST(KnowledgeBase, ProgrammaticFactTypeErrorsNameTheSource)
+{
+    KnowledgeBase kb;
+    kb.loadString("relations:\n  - \"has_origin(b: id, p: vec3)\"\n", "mem.yaml");
+    kb.addFact("has_origin", {Value::symbol("pen1"), Value::number(3)}, "scene:pen1");
+    kb.addFact("has_origin", {Value::symbol("pen1")}, "scene:pen2");
+    kb.evaluate();
+    ASSERT_EQ(kb.diagnostics().size(), 2u) << dump(kb);
+    EXPECT_EQ(kb.diagnostics()[0].str(),
+              "scene:pen2: error: arity mismatch: has_origin used with 1 argument, but declared with 2 at mem.yaml:2:6");
+    EXPECT_EQ(kb.diagnostics()[1].str(), "scene:pen1: error: type mismatch: has_origin argument 2 must be vec3, found 3");
+    EXPECT_THROW(kb.throwIfErrors(), DatalogError);
+    EXPECT_FALSE(kb.evaluated());
+    EXPECT_THROW(kb.query("has_origin(?b, ?p)"), DatalogError);
+}
+
+TEST(KnowledgeBase, HostPredicates)
+{
+    KnowledgeBase kb;
+    // range(?lo, ?hi, ?x): every integer lo <= x < hi (lo and hi bound)
+    kb.registerHostPredicate("range", 3, [](const std::vector<std::optional<Value>> &a) {
+        std::vector<std::vector<Value>> out;
+        if (!a[0] || !a[1])
+            return out;
+        for (double x = a[0]->number(); x < a[1]->number(); x += 1)
+            out.push_back({*a[0], *a[1], Value::number(x)});
+        return out;
+    });
+    kb.loadString("facts:\n  - span(s1, 0, 3)\n  - span(s2, 5, 6)\n"
+                  "rules:\n  - member(?s, ?x) :- range(?lo, ?hi, ?x), span(?s, ?lo, ?hi).\n"
+                  "  - two(?s) :- span(?s, ?lo, ?hi), range(?lo, ?hi, 2).\n",
+                  "host.yaml");
+    kb.evaluate();
+    ASSERT_FALSE(kb.hasErrors()) << dump(kb);
+    auto m = kb.query("member(?s, ?x)");
+    ASSERT_EQ(m.size(), 4u);
+    EXPECT_EQ(m[3][0].second.str(), "s2");
+    EXPECT_EQ(m[3][1].second.str(), "5");
+    EXPECT_EQ(kb.query("two(?s)").size(), 1u);
+    // geometry built-ins are available in queries too
+    auto d = kb.query("dot([1, 2, 3], [1, 0, 1], ?d)");
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_DOUBLE_EQ(d[0][0].second.number(), 4.0);
+    EXPECT_EQ(kb.query("neg(?u, [0, 0, 1])")[0][0].second.str(), "[0, 0, -1]");
+}
+
+TEST(KnowledgeBase, QueriesAreSortedAndValidated)
+{
+    KnowledgeBase kb;
+    kb.loadString("facts:\n  - p(c, 3)\n  - p(a, 1)\n  - p(b, 2)\n  - p(a, 1)\n", "q.yaml");
+    kb.evaluate();
+    auto a = kb.query("p(?x, ?n), ?n >= 2");
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0][0].second.str(), "b");
+    EXPECT_EQ(a[1][0].second.str(), "c");
+    EXPECT_EQ(kb.query("p(a, 1)").size(), 1u);  // one empty answer: it holds
+    EXPECT_TRUE(kb.query("p(a, 2)").empty());
+    EXPECT_EQ(kb.query("p(?x, _)").size(), 3u);
+    EXPECT_EQ(kb.query("?n = count { p(?x, ?y) }")[0][0].second.str(), "3");
+    try
+    {
+        kb.query("p(?x, ");
+        FAIL() << "no exception";
+    }
+    catch (const DatalogError &e)
+    {
+        ASSERT_EQ(e.diagnostics().size(), 1u);
+        EXPECT_TRUE(std::regex_search(e.what(), std::regex("syntax error")));
+    }
+    EXPECT_THROW(kb.query("q(?x)"), DatalogError);
+    EXPECT_THROW(kb.query("p(?x)"), DatalogError);
+    EXPECT_THROW(kb.query("p(?x, ?y), ?z > 1"), DatalogError);
+}
+
+TEST(KnowledgeBase, DerivedFactLimitThrows)
+{
+    KnowledgeBase kb;
+    kb.loadString("facts:\n  - n(0)\nrules:\n  - n(?y) :- n(?x), ?y = ?x + 1.\n", "runaway.yaml");
+    kb.setDerivedFactLimit(500);
+    try
+    {
+        kb.evaluate();
+        FAIL() << "no exception";
+    }
+    catch (const DatalogError &e)
+    {
+        ASSERT_EQ(e.diagnostics().size(), 1u);
+        EXPECT_EQ(e.diagnostics()[0].location.str(), "runaway.yaml:4:5");
+        EXPECT_NE(std::string(e.what()).find("derived-fact limit of 500"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(kb.evaluated());
+    EXPECT_TRUE(kb.hasErrors());
+}
+
+TEST(KnowledgeBase, ProvenanceCanBeSwitchedOff)
+{
+    KnowledgeBase kb;
+    kb.setProvenance(false);
+    kb.loadString("facts:\n  - e(a, b)\nrules:\n  - r(?x, ?y) :- e(?x, ?y).\n", "p.yaml");
+    kb.evaluate();
+    EXPECT_EQ(kb.query("r(a, b)").size(), 1u);
+    EXPECT_THROW(kb.why("r(a, b)"), DatalogError);
+}
+
+TEST(KnowledgeBase, MissingFileIsADiagnostic)
+{
+    KnowledgeBase kb;
+    kb.loadFile("/nonexistent/knowledge.yaml");
+    ASSERT_EQ(kb.diagnostics().size(), 1u);
+    EXPECT_EQ(kb.diagnostics()[0].str(), "/nonexistent/knowledge.yaml: error: cannot open knowledge file "
+                                         "'/nonexistent/knowledge.yaml'");
+}
+
+TEST(KnowledgeBase, ShippedKnowledgeDirCanBeOverridden)
+{
+    EXPECT_EQ(shippedKnowledgeDir(), std::string(OMPL_SEMANTIC_KNOWLEDGE_DIR));
+    setenv("OMPL_SEMANTIC_KNOWLEDGE", "/tmp/elsewhere", 1);
+    EXPECT_EQ(shippedKnowledgeDir(), "/tmp/elsewhere");
+    unsetenv("OMPL_SEMANTIC_KNOWLEDGE");
+}
+
+TEST(KnowledgeBase, BlockScalarColumns)
+{
+    KnowledgeBase kb;
+    kb.loadString("rules:\n  - |\n    p(?x) :- q(?x),\n      r(?x) s.\n", "block.yaml");
+    ASSERT_EQ(kb.diagnostics().size(), 1u);
+    EXPECT_EQ(kb.diagnostics()[0].str(), "block.yaml:4:13: error: syntax error: expected ',' or '.' after a body literal, "
+                                         "found 's'");
+}
