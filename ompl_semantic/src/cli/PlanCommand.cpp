@@ -92,6 +92,7 @@ namespace ompl_semantic::cli
         std::string pathFile;
         double length = 0.0;
         bool revalidated = false;
+        std::string revalidationProblem;
         std::size_t states = 0;
         if (solved)
         {
@@ -101,9 +102,15 @@ namespace ompl_semantic::cli
             auto fine = makeSpaceInformation(*env, action.object, env->motionResolution() / 10.0);
             revalidated = true;
             for (std::size_t k = 0; k < path->getStateCount() && revalidated; ++k)
-                revalidated = fine->isValid(path->getState(k));
+                if (!(revalidated = fine->isValid(path->getState(k))))
+                    revalidationProblem = "state " + std::to_string(k) + " is invalid";
             for (std::size_t k = 0; k + 1 < path->getStateCount() && revalidated; ++k)
-                revalidated = fine->checkMotion(path->getState(k), path->getState(k + 1));
+            {
+                std::pair<ompl::base::State *, double> last(nullptr, 0.0);
+                if (!(revalidated = fine->checkMotion(path->getState(k), path->getState(k + 1), last)))
+                    revalidationProblem = "motion " + std::to_string(k) + " -> " + std::to_string(k + 1) +
+                                          " collides at t = " + std::to_string(last.second);
+            }
             std::filesystem::create_directories(opt.out);
             pathFile = (std::filesystem::path(opt.out) / (action.id + "_" + strategy + "_" + std::to_string(seed) + ".path")).string();
             std::ofstream out(pathFile);
@@ -126,6 +133,8 @@ namespace ompl_semantic::cli
             j["solved"] = solved;
             j["status"] = status.asString();
             j["revalidated"] = revalidated;
+            if (!revalidationProblem.empty())
+                j["revalidation_problem"] = revalidationProblem;
             j["time"] = elapsed;
             j["samples"] = std::stoull(prop("samples INTEGER"));
             j["collision_checks"] = std::stoull(prop("collision checks INTEGER"));
@@ -151,7 +160,7 @@ namespace ompl_semantic::cli
                         prop("samples INTEGER").c_str(), prop("collision checks INTEGER").c_str());
             if (!pathFile.empty())
                 std::printf(", path length %.4f, %zu states, re-validated at 10x resolution: %s, written to %s", length,
-                            states, revalidated ? "ok" : "FAILED", pathFile.c_str());
+                            states, revalidated ? "ok" : ("FAILED: " + revalidationProblem).c_str(), pathFile.c_str());
             std::printf("\n");
         }
         return solved ? 0 : 1;

@@ -245,6 +245,7 @@ namespace ompl_semantic
         const double sweep = dp + radius_ * theta;  // largest displacement of any point over the whole motion
         if (!si_->isValid(s2))
         {
+            valid = false;
             ++invalid_;
             return 0.0;
         }
