@@ -6,6 +6,7 @@ namespace ompl_semantic::cli
     {
         addCheckCommand(app);
         addPlanCommand(app);
+        addQueryCommand(app);
     }
 
     int runSelected(CLI::App &app)
@@ -14,6 +15,8 @@ namespace ompl_semantic::cli
             return runCheck();
         if (app.got_subcommand("plan"))
             return runPlan();
+        if (app.got_subcommand("query"))
+            return runQuery();
         return 2;
     }
 }  // namespace ompl_semantic::cli

@@ -13,4 +13,6 @@ namespace ompl_semantic::cli
     int runCheck();
     void addPlanCommand(CLI::App &app);
     int runPlan();
+    void addQueryCommand(CLI::App &app);
+    int runQuery();
 }  // namespace ompl_semantic::cli

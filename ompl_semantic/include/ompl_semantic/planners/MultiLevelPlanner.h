@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_semantic/environment/Environment.h"
@@ -93,6 +94,17 @@ namespace ompl_semantic
         std::map<std::string, std::string> properties_;
         std::vector<std::string> stepReports_;
         std::shared_ptr<std::uint64_t> samples_;
+    };
+
+    /** \brief A SimpleSetup whose problem definition is a PathPlanningQuery, so that ompl::tools::Benchmark can
+        run the strategies (and stock planners) on it: OMPL 1.5.2's SimpleSetup has no setter for it. */
+    class QuerySetup : public ompl::geometric::SimpleSetup
+    {
+    public:
+        QuerySetup(const ompl::base::SpaceInformationPtr &si, PathPlanningQueryPtr query) : ompl::geometric::SimpleSetup(si)
+        {
+            pdef_ = std::move(query);
+        }
     };
 
     /** \brief Allocates one of the strategies by name: G, GT, GTS, GO, GTO. \throws std::invalid_argument. */

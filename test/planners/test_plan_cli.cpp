@@ -1,0 +1,58 @@
+// `ompl-semantic plan`: JSON output, re-validation, and the same seed giving the same path.
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace
+{
+    std::string run(const std::string &args, int &status)
+    {
+        const std::string cmd = std::string(OMPL_SEMANTIC_CLI) + " " + args + " 2>/dev/null";
+        FILE *p = popen(cmd.c_str(), "r");
+        std::string out;
+        std::array<char, 4096> buf{};
+        while (p && fgets(buf.data(), buf.size(), p))
+            out += buf.data();
+        status = p ? WEXITSTATUS(pclose(p)) : -1;
+        return out;
+    }
+
+    std::string slurp(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+}  // namespace
+
+TEST(PlanCli, SameSeedGivesTheSamePath)
+{
+    const std::string exp = std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/config/shape_sorter_plan.yaml";
+    std::string paths[2];
+    for (int k = 0; k < 2; ++k)
+    {
+        const std::string out = ::testing::TempDir() + "/plan_seed_" + std::to_string(k);
+        int status = 0;
+        const auto j = nlohmann::json::parse(run("plan " + exp + " --action 3 --seed 7 --time 30 --json --out " + out, status));
+        ASSERT_EQ(status, 0);
+        EXPECT_TRUE(j["solved"].get<bool>());
+        EXPECT_TRUE(j["revalidated"].get<bool>());
+        for (const char *key : {"time", "samples", "collision_checks", "path_length", "path_file", "steps"})
+            EXPECT_TRUE(j.contains(key)) << key;
+        paths[k] = slurp(j["path_file"].get<std::string>());
+    }
+    EXPECT_FALSE(paths[0].empty());
+    EXPECT_EQ(paths[0], paths[1]);
+}
+
+TEST(PlanCli, UnknownPlannerIsBadInput)
+{
+    int status = 0;
+    run("plan " + std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/config/pen_penbox_plan.yaml --planner NoSuchPlanner", status);
+    EXPECT_EQ(status, 2);
+}
