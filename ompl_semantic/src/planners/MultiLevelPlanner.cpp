@@ -364,6 +364,20 @@ namespace ompl_semantic
             space->setStateSamplerAllocator([alloc, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
                 return std::make_shared<CountingSampler>(s, alloc(s), counter);
             });
+            if (!goalStep && options_.keyConfigurations)
+            {
+                // The key configuration may be in plain sight of the current state: try the straight motion first.
+                const ob::State *key = goal->as<ob::GoalState>()->getState();
+                if (si_->checkMotion(current.get(), key))
+                {
+                    result->append(key);
+                    space->copyState(current.get(), key);
+                    properties_[label + " time REAL"] = std::to_string(seconds(t));
+                    stepReports_.push_back(label + ": straight motion to the key configuration at border " +
+                                           fs.borders()[st.border].name);
+                    continue;
+                }
+            }
             if (goalStep && options_.keyConfigurations)
             {
                 // From a key configuration the insertion is a straight motion along the hole's axis: try it first.
