@@ -17,6 +17,12 @@
 
 namespace ompl_semantic
 {
+    namespace
+    {
+        // Below this, generated solids are smaller than the welding tolerance can resolve.
+        constexpr double kMinFeature = 1e-6;
+    }
+
     // ----------------------------------------------------------------------------------------------
     // TriangleMesh
 
@@ -92,6 +98,12 @@ namespace ompl_semantic
 
     void TriangleMesh::weld(double tolerance)
     {
+        mergeVertices(tolerance);
+        splitTJunctions(tolerance);
+    }
+
+    void TriangleMesh::mergeVertices(double tolerance)
+    {
         // 1. Merge vertices closer than the tolerance (quantised hashing; neighbours checked).
         std::vector<int> remap(vertices.size());
         std::vector<Eigen::Vector3d> merged;
@@ -135,8 +147,11 @@ namespace ompl_semantic
                 tris.push_back(r);
         }
         triangles = tris;
+    }
 
-        // 2. Split edges at vertices lying on them, until none is left.
+    void TriangleMesh::splitTJunctions(double tolerance)
+    {
+        // Split edges at vertices lying on them, until none is left.
         bool changed = true;
         while (changed)
         {
@@ -198,8 +213,8 @@ namespace ompl_semantic
 
     Section2D Section2D::circle(double radius, int segments)
     {
-        if (!(radius > 0.0) || segments < 3)
-            throw std::invalid_argument("a circle needs a positive radius and at least 3 segments");
+        if (!(radius >= kMinFeature) || segments < 3)
+            throw std::invalid_argument("a circle needs a radius of at least 1e-6 m and at least 3 segments");
         Section2D s;
         s.kind = Kind::Circle;
         s.sides = segments;
@@ -213,8 +228,8 @@ namespace ompl_semantic
 
     Section2D Section2D::regular(int sides, double circumradius, double rotation)
     {
-        if (sides < 3 || !(circumradius > 0.0))
-            throw std::invalid_argument("a regular polygon needs at least 3 sides and a positive circumradius");
+        if (sides < 3 || !(circumradius >= kMinFeature))
+            throw std::invalid_argument("a regular polygon needs at least 3 sides and a circumradius of at least 1e-6 m");
         Section2D s;
         s.kind = Kind::Regular;
         s.sides = sides;
@@ -228,8 +243,8 @@ namespace ompl_semantic
 
     Section2D Section2D::rectangle(double width, double height)
     {
-        if (!(width > 0.0) || !(height > 0.0))
-            throw std::invalid_argument("a rectangle needs a positive width and height");
+        if (!(width >= kMinFeature) || !(height >= kMinFeature))
+            throw std::invalid_argument("a rectangle needs a width and height of at least 1e-6 m");
         Section2D s;
         s.kind = Kind::Rectangle;
         s.sides = 4;
@@ -615,8 +630,8 @@ namespace ompl_semantic
 
     TriangleMesh makePrism(const Section2D &section, double length)
     {
-        if (!(length > 0.0))
-            throw std::invalid_argument("a prism needs a positive length");
+        if (!(length >= kMinFeature))
+            throw std::invalid_argument("a prism needs a length of at least 1e-6 m");
         TriangleMesh m;
         prismSides(m, section.vertices, -length / 2, length / 2, true);
         polygonCap(m, section.vertices, length / 2, true);
@@ -735,6 +750,8 @@ namespace ompl_semantic
         for (const auto &v : out.vertices)
             if (!v.allFinite())
                 throw InputError({path}, "mesh has a vertex with a NaN or infinite coordinate");
+        // assimp keeps per-face vertices of STL files (their normals differ): join them by position.
+        out.mergeVertices(1e-9);
         return out;
     }
 

@@ -473,7 +473,11 @@ namespace ompl_semantic
                 p.shape = info->cut.section.shapeName();
             }
             else
+            {
                 p = readPlaceRegion(path, r, p);
+                if (!scene.workspace.contains(p.worldBounds()))
+                    throw InputError(p.where, "place '" + p.name + "': the region lies (partly) outside the workspace");
+            }
             readAttributes(r, p);
             r.finish();
             scene.places.push_back(std::move(p));

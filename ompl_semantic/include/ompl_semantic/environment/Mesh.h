@@ -28,6 +28,10 @@ namespace ompl_semantic
         /** \brief Splits triangle edges at vertices that lie on them (T-junctions), so that faces generated
             piecewise share their edges. Merges duplicate vertices first. */
         void weld(double tolerance = 1e-9);
+        /** \brief Joins vertices closer than \a tolerance and drops the triangles that collapse. */
+        void mergeVertices(double tolerance = 1e-9);
+        /** \brief Splits triangle edges at vertices lying on them (O(triangles x vertices) per pass). */
+        void splitTJunctions(double tolerance = 1e-9);
     };
 
     /** \brief A convex 2D cross-section, counter-clockwise, centred on the origin. */

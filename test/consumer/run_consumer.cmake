@@ -1,0 +1,48 @@
+# cmake -P script: install BUILD_DIR into WORK_DIR/prefix, configure and build PROJECT_DIR against it,
+# run the consumer on SCENE and check that it reports EXPECTED_BODIES bodies.
+foreach(var BUILD_DIR PROJECT_DIR WORK_DIR SCENE EXPECTED_BODIES GENERATOR)
+    if(NOT DEFINED ${var})
+        message(FATAL_ERROR "run_consumer.cmake: ${var} is not set")
+    endif()
+endforeach()
+
+set(prefix ${WORK_DIR}/prefix)
+set(build ${WORK_DIR}/build)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+function(run what)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+    endif()
+    set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+if(NOT EXISTS ${prefix}/include/ompl_semantic/environment/Scene.h)
+    message(FATAL_ERROR "the install has no ompl_semantic/environment/Scene.h")
+endif()
+file(GLOB_RECURSE config ${prefix}/*/ompl_semanticConfig.cmake)
+if(NOT config)
+    message(FATAL_ERROR "the install has no ompl_semanticConfig.cmake")
+endif()
+
+set(compiler_arg)
+if(CXX_COMPILER)
+    set(compiler_arg -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
+endif()
+run("configure consumer" ${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${build} -G ${GENERATOR}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=RelWithDebInfo ${compiler_arg})
+run("build consumer" ${CMAKE_COMMAND} --build ${build})
+
+find_program(consumer_exe consumer PATHS ${build} NO_DEFAULT_PATH)
+if(NOT consumer_exe)
+    message(FATAL_ERROR "consumer executable not found in ${build}")
+endif()
+run("run consumer" ${consumer_exe} ${SCENE})
+if(NOT run_output MATCHES "bodies: ${EXPECTED_BODIES}\n")
+    message(FATAL_ERROR "unexpected consumer output:\n${run_output}")
+endif()
+message(STATUS "consumer output:\n${run_output}")
+file(REMOVE_RECURSE ${WORK_DIR})

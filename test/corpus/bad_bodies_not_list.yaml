@@ -1,0 +1,8 @@
+# corpus case: bodies as a mapping
+name: corpus
+units: metres
+workspace: {min: [-0.2, -0.2, 0.0], max: [0.2, 0.2, 0.3]}
+bodies:
+  block: {class: Block}
+places:
+  - {name: P2, hole: {body: block, hole: h1}}

@@ -1,0 +1,3 @@
+# corpus case: a list, not a mapping
+- name: corpus
+- units: metres

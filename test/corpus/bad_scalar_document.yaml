@@ -1,0 +1,2 @@
+# corpus case: a document that is one scalar
+just some words
