@@ -27,6 +27,8 @@ relations:
 
 facts:
   - narrow_clearance_threshold(0.005)   # a place is narrow when the best-fitting body has < 5 mm radial clearance
+  - needs_pointing_direction(point_to)
+  - needs_pointing_direction(shape_aligned)
 
 rules:
   # ---- goal place ----
@@ -133,10 +135,10 @@ constraints:
     severity: warning
     message: "action {?a}: several goal places fit ({?l}); the query constructor picks one"
     deny: "goal_count(?a, ?n), ?n > 1, goal_list(?a, ?l)"
-  - id: point_to_without_pointing_direction
+  - id: constraint_without_pointing_direction
     severity: warning
     message: "action {?a}: {?r} constrains {?o}, which has no pointing direction; no Against constraint is derived"
-    deny: "spatial_constraint(?a, ?r, ?o, ?b), ?r = point_to, not has_pointing(?o)"
+    deny: "spatial_constraint(?a, ?r, ?o, ?b), needs_pointing_direction(?r), not has_pointing(?o)"
 
 queries:
   - goal_place(?action, ?place)

@@ -561,7 +561,7 @@ namespace ompl_semantic::datalog
         void scan(const std::vector<Op> &ops, std::size_t i, const Op &op, Emit &emit)
         {
             Relation &r = kb.rels[op.rel];
-            std::uint32_t lo, hi;
+            std::uint32_t lo = 0, hi = 0;
             range(r, op.range, lo, hi);
             if (lo >= hi)
                 return;
@@ -1122,7 +1122,7 @@ namespace ompl_semantic::datalog
                         e.kind = Expr::Kind::Var;
                         e.var = l.resultVar;
                         return e;
-                    }(), b) + " = " + l.aggOp + (l.aggTarget.empty() ? "" : " ?" + l.aggTarget) + " : { ";
+                    }(), b) + " = " + l.aggOp + (l.aggTarget.empty() ? "" : " ?" + l.aggTarget) + " { ";
                     for (std::size_t i = 0; i < l.aggBody.size(); ++i)
                         s += (i ? ", " : "") + literalSub(l.aggBody[i], b);
                     return s + " }";
@@ -1867,8 +1867,8 @@ namespace ompl_semantic::datalog
                 throw queryError("does not hold", groundAtom);
             key.push_back(id);
         }
-        std::uint32_t t = rel.find(key.data());
-        if (t == NONE)
+        std::uint32_t found = rel.find(key.data());
+        if (found == NONE)
             throw queryError("does not hold", groundAtom);
 
         std::function<ProofNode(std::uint32_t, std::uint32_t, std::size_t)> build = [&](std::uint32_t r, std::uint32_t t,
@@ -1887,29 +1887,69 @@ namespace ompl_semantic::datalog
             const CompiledRule &cr = kb.compiled[kb.provData[off]];
             const detail::RuleSrc &rs = kb.rules[cr.src];
             n.location = rs.clause.loc;
-            n.ruleId = rs.id.empty() ? "rule@" + rs.clause.loc.str() : rs.id;
+            n.base = false;
+            n.ruleId = rs.id;
             std::uint32_t nm = kb.provData[off + 1];
-            // rebind variables from the head and the matched facts, to show the other conditions
-            std::map<std::string, Value> b;
+            // rebind the rule's variables (head, matched facts, then assignments and host calls in plan
+            // order) to show its other conditions with values
+            Exec ex{kb, std::vector<std::uint32_t>(cr.nslots + 1, 0), {}};
+            std::vector<bool> set(cr.nslots + 1, false);
             const std::uint32_t *ht = R.tuple(t);
             for (std::size_t k = 0; k < cr.head.size(); ++k)
                 if (cr.head[k].kind == ArgSpec::Bound)
-                    b[cr.slotNames[cr.head[k].v]] = kb.values.values[ht[k]];
+                    ex.env[cr.head[k].v] = ht[k], set[cr.head[k].v] = true;
             std::vector<std::pair<std::uint32_t, std::uint32_t>> kids;
             for (const auto &op : cr.full)
+            {
                 if (op.kind == Op::Kind::Scan && op.matchSlot >= 0 && static_cast<std::uint32_t>(op.matchSlot) < nm)
                 {
-                    std::uint32_t ct = kb.provData[off + 2 + op.matchSlot];
-                    const std::uint32_t *tp = kb.rels[op.rel].tuple(ct);
+                    const std::uint32_t *tp = kb.rels[op.rel].tuple(kb.provData[off + 2 + op.matchSlot]);
                     for (std::size_t k = 0; k < op.args.size(); ++k)
                         if (op.args[k].kind == ArgSpec::Bind)
-                            b[cr.slotNames[op.args[k].v]] = kb.values.values[tp[k]];
+                            ex.env[op.args[k].v] = tp[k], set[op.args[k].v] = true;
                 }
+                else if (op.kind == Op::Kind::Assign && !set[op.target])
+                {
+                    EV v;
+                    if (ex.eval(op.rhs, v))
+                    {
+                        ex.env[op.target] = v.computed ? kb.values.intern(Value::number(v.num)) : v.id;
+                        set[op.target] = true;
+                    }
+                }
+                else if (op.kind == Op::Kind::Host)
+                {
+                    auto hit = kb.hosts.begin();
+                    std::advance(hit, op.host);
+                    std::vector<std::optional<Value>> args(op.args.size());
+                    for (std::size_t k = 0; k < op.args.size(); ++k)
+                        if (op.args[k].kind == ArgSpec::Const)
+                            args[k] = kb.values.values[op.args[k].v];
+                        else if (set[op.args[k].v])
+                            args[k] = kb.values.values[ex.env[op.args[k].v]];
+                    for (const auto &tuple : hit->second.fn(args))
+                    {
+                        bool ok = tuple.size() == args.size();
+                        for (std::size_t k = 0; ok && k < args.size(); ++k)
+                            ok = !args[k] || *args[k] == tuple[k];
+                        if (!ok)
+                            continue;
+                        for (std::size_t k = 0; k < args.size(); ++k)
+                            if (!args[k])
+                                ex.env[op.args[k].v] = kb.values.intern(tuple[k]), set[op.args[k].v] = true;
+                        break;
+                    }
+                }
+            }
+            std::map<std::string, Value> b;
+            for (std::uint32_t k = 0; k < cr.nslots; ++k)
+                if (set[k])
+                    b[cr.slotNames[k]] = kb.values.values[ex.env[k]];
             int mi = 0;
             for (const auto &l : rs.clause.body)
             {
-                bool rel = l.kind == Literal::Kind::Positive && !kb.hosts.count(l.atom.pred);
-                if (rel)
+                bool isRel = l.kind == Literal::Kind::Positive && !kb.hosts.count(l.atom.pred);
+                if (isRel)
                 {
                     // find the relation of the mi-th positive atom
                     std::uint32_t ct = kb.provData[off + 2 + mi];
@@ -1928,7 +1968,7 @@ namespace ompl_semantic::datalog
                 n.children.push_back(build(k.first, k.second, depth + 1));
             return n;
         };
-        return build(rit->second, t, 0);
+        return build(rit->second, found, 0);
     }
 
     std::string formatProof(const ProofNode &node)
@@ -1937,10 +1977,10 @@ namespace ompl_semantic::datalog
         std::function<void(const ProofNode &, int)> rec = [&](const ProofNode &n, int depth) {
             std::string ind(2 * depth, ' ');
             out += ind + n.fact;
-            if (n.ruleId.empty())
+            if (n.base)
                 out += "  [fact" + (n.location.line > 0 ? " at " + n.location.str() : " from " + n.location.file) + "]\n";
             else
-                out += "  [rule " + n.ruleId + " at " + n.location.str() + "]\n";
+                out += "  [rule " + (n.ruleId.empty() ? "" : n.ruleId + " ") + "at " + n.location.str() + "]\n";
             for (const auto &c : n.conditions)
                 out += ind + "  | " + c + "\n";
             for (const auto &c : n.children)

@@ -183,12 +183,12 @@ namespace ompl_semantic::datalog
             std::uint32_t insertHashed(const std::uint32_t *t, std::uint64_t h);
             void prefetchSlot(std::uint64_t h) const
             {
-                __builtin_prefetch(&table[h & (table.size() - 1)]);
+                __builtin_prefetch(&table[(h >> 32) & (table.size() - 1)]);
             }
             /** Prefetches the tuple an entry at the home slot of h refers to, if its hash matches. */
             void prefetchCandidate(std::uint64_t h) const
             {
-                std::uint64_t e = table[h & (table.size() - 1)];
+                std::uint64_t e = table[(h >> 32) & (table.size() - 1)];
                 if (e != 0 && static_cast<std::uint32_t>(e >> 32) == static_cast<std::uint32_t>(h >> 32))
                     __builtin_prefetch(tuple(static_cast<std::uint32_t>(e) - 1));
             }

@@ -216,14 +216,19 @@ namespace ompl_semantic::datalog
                 if (entry.IsMap())
                 {
                     checkKeys(entry, {"decl", "doc"}, "a relation declaration");
-                    textNode = entry["decl"];
-                    if (!textNode)
+                    if (!entry["decl"])
                     {
                         err(entry, "relation declaration without 'decl'");
                         continue;
                     }
+                    textNode.reset(entry["decl"]);
                 }
-                std::string text = scalar(textNode, "a relation declaration");
+                if (!textNode.IsScalar())
+                {
+                    err(textNode, "a relation declaration must be a string such as \"edge(from: id, to: id)\"");
+                    continue;
+                }
+                std::string text = textNode.Scalar();
                 Locator loc = ctx.locator(textNode);
                 std::size_t open = text.find('('), close = text.rfind(')');
                 std::string name = trim(text.substr(0, open));
@@ -356,7 +361,7 @@ namespace ompl_semantic::datalog
                     continue;
                 }
                 kb.classes.emplace(cls, cloc);
-                const YAML::Node &body = it->second;
+                YAML::Node body = it->second;
                 if (!body || body.IsNull())
                     continue;
                 if (!body.IsMap())
@@ -381,7 +386,7 @@ namespace ompl_semantic::datalog
                     }
                 if (body["restrictions"])
                 {
-                    const YAML::Node &rs = body["restrictions"];
+                    YAML::Node rs = body["restrictions"];
                     if (!rs.IsSequence())
                     {
                         err(rs, "class " + cls + ": restrictions must be a list");
@@ -452,7 +457,7 @@ namespace ompl_semantic::datalog
                     err(it->first, "property name '" + p + "' is not an identifier");
                     continue;
                 }
-                const YAML::Node &body = it->second;
+                YAML::Node body = it->second;
                 RelDecl d;
                 d.name = p;
                 d.loc = l;
@@ -486,11 +491,25 @@ namespace ompl_semantic::datalog
                         kb.rules.push_back({makeRule(l, p, {var("y", l), var("x", l)}, {{inv, {var("x", l), var("y", l)}}}),
                                             "property:" + inv + ".inverse", ""});
                     }
-                    if (body["transitive"] && body["transitive"].as<bool>(false))
+                    auto flag = [&](const char *key) {
+                        YAML::Node f = body[key];
+                        if (!f)
+                            return false;
+                        try
+                        {
+                            return f.as<bool>();
+                        }
+                        catch (const YAML::Exception &)
+                        {
+                            err(f, "property " + p + ": " + key + " must be true or false, found '" + f.as<std::string>("") + "'");
+                            return false;
+                        }
+                    };
+                    if (flag("transitive"))
                         kb.rules.push_back({makeRule(l, p, {var("x", l), var("z", l)},
                                                      {{p, {var("x", l), var("y", l)}}, {p, {var("y", l), var("z", l)}}}),
                                             "property:" + p + ".transitive", ""});
-                    if (body["symmetric"] && body["symmetric"].as<bool>(false))
+                    if (flag("symmetric"))
                         kb.rules.push_back({makeRule(l, p, {var("y", l), var("x", l)}, {{p, {var("x", l), var("y", l)}}}),
                                             "property:" + p + ".symmetric", ""});
                 }
@@ -551,14 +570,19 @@ namespace ompl_semantic::datalog
                         else if (s != "error")
                             err(e["severity"], "severity must be error or warning, found '" + s + "'", c.id);
                     }
-                    textNode = e["deny"];
-                    if (!textNode)
+                    if (!e["deny"])
                     {
                         err(e, "constraint without 'deny' (the body that must have no solution)", c.id);
                         continue;
                     }
+                    textNode.reset(e["deny"]);
                 }
-                std::string text = scalar(textNode, "a constraint body");
+                if (!textNode.IsScalar())
+                {
+                    err(textNode, "a constraint body must be a string", c.id);
+                    continue;
+                }
+                std::string text = textNode.Scalar();
                 std::size_t skip = 0;
                 std::size_t first = text.find_first_not_of(" \t\n");
                 if (first != std::string::npos && text.compare(first, 2, ":-") == 0)
@@ -587,14 +611,19 @@ namespace ompl_semantic::datalog
                 {
                     checkKeys(e, {"id", "doc", "query"}, "a query");
                     q.id = e["id"].as<std::string>("");
-                    textNode = e["query"];
-                    if (!textNode)
+                    if (!e["query"])
                     {
                         err(e, "query without 'query'", q.id);
                         continue;
                     }
+                    textNode.reset(e["query"]);
                 }
-                q.text = scalar(textNode, "a query");
+                if (!textNode.IsScalar())
+                {
+                    err(textNode, "a query must be a string", q.id);
+                    continue;
+                }
+                q.text = textNode.Scalar();
                 q.location = locOf(textNode);
                 std::vector<Literal> body;
                 ParseError pe;
@@ -617,7 +646,7 @@ namespace ompl_semantic::datalog
             checkKeys(root, {"doc", "imports", "relations", "classes", "properties", "facts", "rules", "constraints", "queries",
                              "options"},
                       "a knowledge file");
-            if (const YAML::Node imp = root["imports"])
+            if (const YAML::Node imp = root["imports"]; imp && !imp.IsNull())
             {
                 if (!imp.IsSequence())
                     err(imp, "imports must be a list of paths");
@@ -632,7 +661,7 @@ namespace ompl_semantic::datalog
                         kb.loadFile(full.lexically_normal().string(), &from);
                     }
             }
-            if (const YAML::Node n = root["options"])
+            if (const YAML::Node n = root["options"]; n && !n.IsNull())
             {
                 if (!n.IsMap())
                     err(n, "options must be a map");
@@ -652,13 +681,13 @@ namespace ompl_semantic::datalog
                     }
                 }
             }
-            if (const YAML::Node n = root["relations"])
+            if (const YAML::Node n = root["relations"]; n && !n.IsNull())
                 relations(n);
-            if (const YAML::Node n = root["classes"])
+            if (const YAML::Node n = root["classes"]; n && !n.IsNull())
                 classes(n);
-            if (const YAML::Node n = root["properties"])
+            if (const YAML::Node n = root["properties"]; n && !n.IsNull())
                 properties(n);
-            if (const YAML::Node n = root["facts"])
+            if (const YAML::Node n = root["facts"]; n && !n.IsNull())
             {
                 if (!n.IsSequence())
                     err(n, "facts must be a list");
@@ -666,7 +695,7 @@ namespace ompl_semantic::datalog
                     for (const auto &e : n)
                         clausesFrom(e, "", "", true);
             }
-            if (const YAML::Node n = root["rules"])
+            if (const YAML::Node n = root["rules"]; n && !n.IsNull())
             {
                 if (!n.IsSequence())
                     err(n, "rules must be a list");
@@ -688,9 +717,9 @@ namespace ompl_semantic::datalog
                             clausesFrom(e, "", "", false);
                     }
             }
-            if (const YAML::Node n = root["constraints"])
+            if (const YAML::Node n = root["constraints"]; n && !n.IsNull())
                 constraints(n);
-            if (const YAML::Node n = root["queries"])
+            if (const YAML::Node n = root["queries"]; n && !n.IsNull())
                 queries(n);
         }
     };

@@ -603,7 +603,7 @@ namespace ompl_semantic::datalog::detail
                 return exprStr(l.lhs) + " " + l.cmpOp + " " + exprStr(l.rhs);
             case Literal::Kind::Aggregate:
             {
-                std::string s = "?" + l.resultVar + " = " + l.aggOp + (l.aggTarget.empty() ? "" : " ?" + l.aggTarget) + " : { ";
+                std::string s = "?" + l.resultVar + " = " + l.aggOp + (l.aggTarget.empty() ? "" : " ?" + l.aggTarget) + " { ";
                 for (std::size_t i = 0; i < l.aggBody.size(); ++i)
                     s += (i ? ", " : "") + literalStr(l.aggBody[i]);
                 return s + " }";

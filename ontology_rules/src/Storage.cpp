@@ -96,7 +96,7 @@ namespace ompl_semantic::datalog::detail
         std::uint64_t h = hashTuple(t, arity);
         std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
         std::size_t mask = table.size() - 1;
-        for (std::size_t pos = h & mask;; pos = (pos + 1) & mask)
+        for (std::size_t pos = (h >> 32) & mask;; pos = (pos + 1) & mask)
         {
             std::uint64_t e = table[pos];
             if (e == 0)
@@ -115,13 +115,13 @@ namespace ompl_semantic::datalog::detail
         std::size_t cap = table.empty() ? 16 : table.size() * 2;
         BigVector<std::uint64_t> nt(cap, 0);
         std::size_t mask = cap - 1;
+        // positions come from the stored hash: no tuple is read, and old slots map to nearly
+        // increasing new slots (cache friendly)
         for (std::uint64_t e : table)
         {
             if (e == 0)
                 continue;
-            std::uint32_t id = static_cast<std::uint32_t>(e) - 1;
-            std::uint64_t h = hashTuple(tuple(id), arity);
-            std::size_t pos = h & mask;
+            std::size_t pos = (e >> 32) & mask;
             while (nt[pos] != 0)
                 pos = (pos + 1) & mask;
             nt[pos] = e;
@@ -147,7 +147,7 @@ namespace ompl_semantic::datalog::detail
     {
         std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
         std::size_t mask = table.size() - 1;
-        std::size_t pos = h & mask;
+        std::size_t pos = (h >> 32) & mask;
         for (;; pos = (pos + 1) & mask)
         {
             std::uint64_t e = table[pos];
@@ -188,13 +188,12 @@ namespace ompl_semantic::datalog::detail
         std::size_t cap = table.empty() ? 16 : table.size() * 2;
         BigVector<std::uint64_t> nt(cap, 0);
         std::size_t mask = cap - 1;
+        (void)r;
         for (std::uint64_t e : table)
         {
             if (e == 0)
                 continue;
-            std::uint32_t head = static_cast<std::uint32_t>(e) - 1;
-            std::uint64_t h = hashKeyOf(r.tuple(head), cols);
-            std::size_t pos = h & mask;
+            std::size_t pos = (e >> 32) & mask;
             while (nt[pos] != 0)
                 pos = (pos + 1) & mask;
             nt[pos] = e;
@@ -215,7 +214,7 @@ namespace ompl_semantic::datalog::detail
             std::uint64_t h = hashKeyOf(tp, cols);
             std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
             std::size_t mask = table.size() - 1;
-            std::size_t pos = h & mask;
+            std::size_t pos = (h >> 32) & mask;
             for (;; pos = (pos + 1) & mask)
             {
                 std::uint64_t e = table[pos];
@@ -253,7 +252,7 @@ namespace ompl_semantic::datalog::detail
         std::uint64_t h = hashTuple(key, cols.size());
         std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
         std::size_t mask = table.size() - 1;
-        for (std::size_t pos = h & mask;; pos = (pos + 1) & mask)
+        for (std::size_t pos = (h >> 32) & mask;; pos = (pos + 1) & mask)
         {
             std::uint64_t e = table[pos];
             if (e == 0)

@@ -65,7 +65,8 @@ TEST(KnowledgeBase, ProgrammaticFactsCarryTheirSource)
     EXPECT_EQ(p.location.line, 7);
     ASSERT_EQ(p.children.size(), 2u);
     EXPECT_EQ(p.children[0].children.at(0).location.file, "scene:pen1");
-    EXPECT_TRUE(p.children[1].ruleId.empty());
+    EXPECT_TRUE(p.children[1].base);
+    EXPECT_FALSE(p.base);
     EXPECT_THROW(kb.why("reach(c, a)"), DatalogError);
     EXPECT_THROW(kb.why("reach(?x, a)"), DatalogError);
 
@@ -84,9 +85,9 @@ TEST(KnowledgeBase, ProgrammaticFactTypeErrorsNameTheSource)
     kb.addFact("has_origin", {Value::symbol("pen1")}, "scene:pen2");
     kb.evaluate();
     ASSERT_EQ(kb.diagnostics().size(), 2u) << dump(kb);
-    EXPECT_EQ(kb.diagnostics()[0].str(),
+    EXPECT_EQ(kb.diagnostics()[0].str(), "scene:pen1: error: type mismatch: has_origin argument 2 must be vec3, found 3");
+    EXPECT_EQ(kb.diagnostics()[1].str(),
               "scene:pen2: error: arity mismatch: has_origin used with 1 argument, but declared with 2 at mem.yaml:2:6");
-    EXPECT_EQ(kb.diagnostics()[1].str(), "scene:pen1: error: type mismatch: has_origin argument 2 must be vec3, found 3");
     EXPECT_THROW(kb.throwIfErrors(), DatalogError);
     EXPECT_FALSE(kb.evaluated());
     EXPECT_THROW(kb.query("has_origin(?b, ?p)"), DatalogError);
@@ -204,4 +205,39 @@ TEST(KnowledgeBase, BlockScalarColumns)
     ASSERT_EQ(kb.diagnostics().size(), 1u);
     EXPECT_EQ(kb.diagnostics()[0].str(), "block.yaml:4:13: error: syntax error: expected ',' or '.' after a body literal, "
                                          "found 's'");
+}
+
+TEST(KnowledgeBase, MalformedInputsGiveDiagnosticsNotCrashes)
+{
+    const char *inputs[] = {
+        "rules:\n  - \"p(?x) :- \"\n",
+        "rules:\n  - \"p(?x :- q(?x).\"\n",
+        "rules:\n  - \"p(?x) :- q(?x), ?x = count\"\n",
+        "rules:\n  - \"p(?n) :- ?n = sum { q(?x) }.\"\n",
+        "rules:\n  - \"p(?n) :- ?n = min ?x { ?n = max ?y { q(?y) } }.\"\n",
+        "facts:\n  - \"p([1, 2])\"\n  - \"p([1, 2, 3, 4])\"\n  - \"p(\\\"unterminated)\"\n  - \"p(1e)\"\n  - \"p(?)\"\n",
+        "facts:\n  - \"p(a) q(b)\"\n  - \"p(a)..\"\n  - \"@\"\n",
+        "constraints:\n  - {id: c}\n  - {deny: \"p(?x\"}\n  - {deny: [1]}\n",
+        "queries:\n  - {query: \"p(\"}\n  - [1, 2]\n",
+        "classes:\n  A:\n    restrictions:\n      - \"p exactly\"\n      - \"p exactly -1\"\n      - {property: p}\n",
+        "properties:\n  p:\n    transitive: maybe\n",
+        "options:\n  derived_fact_limit: many\n",
+        "imports: nothing\n",
+        "imports:\n  - [a]\n",
+        "rules:\n  - p(?x) :- not q(?x).\n  - q(?x) :- not p(?x).\n",
+        "facts:\n  - p(a)\nrules:\n  - q(?x, ?y) :- p(?x), ?y = ?x + 1.\n  - r(?x) :- p(?x), ?x < 1, ?x / 0 = 3.\n",
+    };
+    for (const char *in : inputs)
+    {
+        SCOPED_TRACE(in);
+        KnowledgeBase kb;
+        kb.loadString(in, "bad.yaml");
+        EXPECT_NO_THROW(kb.evaluate());
+        if (!kb.evaluated() || kb.hasErrors())
+        {
+            ASSERT_FALSE(kb.diagnostics().empty());
+            for (const auto &d : kb.diagnostics())
+                EXPECT_EQ(d.str().rfind("bad.yaml", 0), 0u) << d.str();
+        }
+    }
 }

@@ -18,7 +18,9 @@ using namespace ompl_semantic::datalog;
 
 namespace
 {
-    const std::string casesDir = std::string(OMPL_SEMANTIC_TEST_DIR) + "/datalog/cases";
+    // next to this file (OMPL_SEMANTIC_TEST_DIR is the directory of the calling CMakeLists, which
+    // differs between build setups)
+    const std::string casesDir = (fs::path(__FILE__).parent_path() / "cases").lexically_normal().string();
 
     std::vector<std::string> caseNames()
     {
@@ -49,11 +51,14 @@ namespace
         return out;
     }
 
+    /** Paths relative to the cases directory, or to the source tree for the shipped knowledge. */
     std::string relative(std::string s)
     {
-        const std::string prefix = casesDir + "/";
-        for (std::size_t p; (p = s.find(prefix)) != std::string::npos;)
-            s.erase(p, prefix.size());
+        const std::string root = (fs::path(casesDir) / ".." / ".." / "..").lexically_normal().string();
+        for (const std::string &prefix : {casesDir + "/", root + (root.back() == '/' ? "" : "/"),
+                                          std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/"})
+            for (std::size_t p; (p = s.find(prefix)) != std::string::npos;)
+                s.erase(p, prefix.size());
         return s;
     }
 

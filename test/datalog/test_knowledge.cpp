@@ -278,3 +278,21 @@ TEST(ShippedKnowledge, CardinalityOfHoleAxis)
               std::string::npos)
         << all;
 }
+
+TEST(ShippedKnowledge, MissingPointingDirectionIsAWarning)
+{
+    KnowledgeBase kb = shipped();
+    shapeSorter(kb, false);
+    body(kb, "o6", "Block", "cuboid", true);
+    kb.addFact("radial_clearance", {S("o6"), S("p3"), N(0.003)});
+    action(kb, "a6", "o6", "o1", "shape_aligned");
+    kb.evaluate();
+    EXPECT_FALSE(kb.hasErrors()) << dump(kb);
+    ASSERT_EQ(kb.diagnostics().size(), 1u) << dump(kb);
+    EXPECT_NE(kb.diagnostics()[0].str().find("warning: action a6: shape_aligned constrains o6, which has no pointing "
+                                             "direction; no Against constraint is derived"),
+              std::string::npos)
+        << dump(kb);
+    EXPECT_EQ(column(kb.query("goal_place(a6, ?p)")), std::vector<std::string>{"p3"});
+    EXPECT_TRUE(kb.query("against(a6, ?e, ?v)").empty());
+}

@@ -5,18 +5,19 @@
    The language is documented in ontology_rules/README.md. In short:
 
      reach(?x, ?z) :- reach(?x, ?y), edge(?y, ?z).          rule (the final '.' is optional)
-     safe(?x) :- node(?x), not bad(?x).                     stratified negation
+     safe(?x) :- node(?x), not bad(?x).                     stratified negation ('_' = any value)
      near(?a, ?b) :- pos(?a, ?p), pos(?b, ?q), distance(?p, ?q, ?d), ?d < 0.01.
      next(?y) :- n(?x), ?y = ?x * 2 + 1.                    arithmetic binds ?y
-     degree(?x, ?n) :- ?n = count : edge(?x, ?y).           aggregates
-     lightest(?b, ?m) :- ?m = min ?w : { part(?b, ?p), weight(?p, ?w) }.
+     degree(?x, ?n) :- ?n = count { edge(?x, ?y) }.         aggregates
+     lightest(?b, ?m) :- ?m = min ?w { part(?b, ?p), weight(?p, ?w) }.
 
-   An aggregate `?r = OP [?t] : atom` or `?r = OP [?t] : { literals }` with OP one of count, sum,
-   min, max, list (list = the sorted distinct values of ?t joined with ", " as a string) is
-   grouped by the variables of its body that also occur outside it (in the head or in other body
-   literals); the others are local to it. count and sum count distinct bindings of the body. When
-   all group variables are already bound and the body has no solution, count and sum give 0 and
-   list gives ""; min and max give no result. */
+   An aggregate `?r = OP [?t] { literals }` (a ':' may precede the braces, and a single atom
+   needs no braces: `?n = count : edge(?x, ?y)`, which must be quoted in YAML) with OP one of
+   count, sum, min, max, list (list = the sorted distinct values of ?t joined with ", ", a string)
+   is grouped by the variables of its body that also occur outside it (in the head or in other
+   body literals); the others are local to it. count and sum range over the distinct bindings of
+   the body. When all group variables are already bound and the body has no solution, count and
+   sum give 0 and list gives ""; min and max give no result. */
 
 #include <cstddef>
 #include <functional>
@@ -46,7 +47,8 @@ namespace ompl_semantic::datalog
     struct ProofNode
     {
         std::string fact;
-        std::string ruleId;  // rule id, or "rule@file:line:col" for a rule without id; empty for a base fact
+        bool base = true;         // a base fact (from a file or C++), else derived by a rule
+        std::string ruleId;       // the deriving rule's id (empty if it has none, or for a base fact)
         SourceLocation location;  // the rule's location, or where the base fact came from
         std::vector<std::string> conditions;
         std::vector<ProofNode> children;
