@@ -99,20 +99,42 @@ namespace ompl_semantic
         return body;
     }
 
+    std::vector<std::shared_ptr<CollisionBody>> makeSceneBodies(const Scene &scene)
+    {
+        std::vector<std::shared_ptr<CollisionBody>> out;
+        for (const auto &b : scene.bodies)
+        {
+            auto cb = makeCollisionBody(scene.file + ": body '" + b.name + "'", b.mesh);
+            cb->pose = b.pose;
+            cb->inversePose = b.pose.inverse();
+            out.push_back(cb);
+        }
+        return out;
+    }
+
     CollisionWorld::CollisionWorld(const Scene &scene, const std::string &movingBody)
+      : CollisionWorld(scene, movingBody, makeSceneBodies(scene))
+    {
+    }
+
+    CollisionWorld::CollisionWorld(const Scene &scene, const std::string &movingBody,
+                                   const std::vector<std::shared_ptr<CollisionBody>> &bodies)
     {
         moving_ = scene.body(movingBody);
         if (!moving_)
             throw std::invalid_argument("no body named '" + movingBody + "' in " + scene.file);
-        movingBody_ = makeCollisionBody(scene.file + ": body '" + movingBody + "'", moving_->mesh);
+        if (bodies.size() != scene.bodies.size())
+            throw std::invalid_argument("CollisionWorld: one collision body per scene body expected");
         manager_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
-        for (const auto &b : scene.bodies)
+        for (std::size_t i = 0; i < scene.bodies.size(); ++i)
         {
-            if (b.name == movingBody)
+            if (scene.bodies[i].name == movingBody)
+            {
+                movingBody_ = bodies[i];
                 continue;
-            auto cb = makeCollisionBody(scene.file + ": body '" + b.name + "'", b.mesh);
-            cb->pose = b.pose;
-            auto obj = std::make_unique<fcl::CollisionObjectd>(cb->geometry, b.pose.linear(), b.pose.translation());
+            }
+            const auto &cb = bodies[i];
+            auto obj = std::make_unique<fcl::CollisionObjectd>(cb->geometry, cb->pose.linear(), cb->pose.translation());
             obj->computeAABB();
             manager_->registerObject(obj.get());
             objects_.push_back(std::move(obj));
@@ -128,7 +150,7 @@ namespace ompl_semantic
         for (const auto &o : obstacles_)
         {
             // The moving body lies entirely inside an obstacle ...
-            if (o->inside->contains(o->pose.inverse() * probe))
+            if (o->inside->contains(o->inversePose * probe))
                 return true;
             // ... or an obstacle lies entirely inside the moving body.
             const Eigen::Vector3d q = inv * (o->pose * o->probe);
@@ -251,9 +273,8 @@ namespace ompl_semantic
         }
         if (sweep <= 0.0)
         {
-            if (valid)
-                ++valid_;
-            return valid ? 1.0 : 0.0;
+            ++valid_;
+            return 1.0;
         }
         ompl::base::State *s = si_->allocState();
         const double minStep = resolution_ / sweep;
@@ -292,13 +313,11 @@ namespace ompl_semantic
         if (!ok)
         {
             valid = false;
+            ++invalid_;
             return lastOk;
         }
-        if (valid)
-            ++valid_;
-        else
-            ++invalid_;
-        return valid ? 1.0 : lastOk;
+        ++valid_;
+        return 1.0;
     }
 
     bool ClearanceMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

@@ -9,23 +9,24 @@ namespace ompl_semantic
         return std::make_unique<Environment>(loadScene(scenePath));
     }
 
-    Environment::Environment(Scene scene) : scene_(std::move(scene))
+    Environment::Environment(Scene scene) : scene_(std::move(scene)), bodies_(makeSceneBodies(scene_))
     {
         // Bodies must not intersect at their scene poses: a movable body's start in collision cannot be planned from.
         for (const auto &b : scene_.bodies)
         {
             if (!b.movable)
                 continue;
-            CollisionWorld world(scene_, b.name);
-            if (!world.isValid(b.pose))
+            auto world = std::make_shared<const CollisionWorld>(scene_, b.name, bodies_);
+            worlds_[b.name] = world;
+            if (!world->isValid(b.pose))
             {
-                std::string other = world.collidingObstacle(b.pose);
+                std::string other = world->collidingObstacle(b.pose);
                 if (other.empty())
                     other = "another body (it lies inside its solid)";
                 throw InputError(b.where, "body '" + b.name + "': its pose is in collision with " + other);
             }
         }
-        freeSpace_ = std::make_unique<FreeSpace>(scene_, scene_.octreeDepth);
+        freeSpace_ = std::make_unique<FreeSpace>(scene_, scene_.octreeDepth, bodies_);
 
         for (const auto &b : scene_.bodies)
         {
@@ -44,16 +45,16 @@ namespace ompl_semantic
                 // direction is against the opening (a pointing direction of +z mirrors the section).
                 Section2D inner = *b.section;
                 if (b.elements.pointingDirection && b.elements.pointingDirection->z() > 0)
+                {
                     for (auto &v : inner.vertices)
                         v.y() = -v.y();
-                if (inner.vertices.size() > 2 && b.elements.pointingDirection && b.elements.pointingDirection->z() > 0)
-                    std::reverse(inner.vertices.begin(), inner.vertices.end());
+                    std::reverse(inner.vertices.begin(), inner.vertices.end());  // keep it counter-clockwise
+                }
                 c.section = sectionClearance(inner, *p.section, &c.roll);
                 if (c.section > 0.0 && b.elements.pointingDirection && b.elements.symmetricVector)
                 {
                     const double depth = std::min(b.length, p.zMax - p.zMin) * 0.5;
-                    CollisionWorld world(scene_, b.name);
-                    c.measured = world.distance(insertedPose(b, p, depth, c.roll));
+                    c.measured = worlds_.at(b.name)->distance(insertedPose(b, p, depth, c.roll));
                 }
                 clearances_.push_back(c);
             }
@@ -100,7 +101,10 @@ namespace ompl_semantic
 
     std::shared_ptr<const CollisionWorld> Environment::collisionWorld(const std::string &movingBody) const
     {
-        return std::make_shared<CollisionWorld>(scene_, movingBody);
+        auto it = worlds_.find(movingBody);
+        if (it != worlds_.end())
+            return it->second;
+        return std::make_shared<CollisionWorld>(scene_, movingBody, bodies_);
     }
 
     Eigen::Isometry3d Environment::insertedPose(const RigidBody &body, const Place &place, double depth, double roll) const
@@ -116,9 +120,7 @@ namespace ompl_semantic
         T << into, t, into.cross(t);
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.linear() = T * B.transpose();
-        double lead = -1e300;
-        for (const auto &v : body.mesh.vertices)
-            lead = std::max(lead, v.dot(p));
+        const double lead = body.extentAlong(p);
         const Eigen::Vector3d leadWorld = place.openingCenter() + into * depth;
         pose.translation() = leadWorld - pose.linear() * (p * lead);
         return pose;

@@ -22,13 +22,16 @@ namespace ompl_semantic
         fcl::DynamicAABBTreeCollisionManagerd manager;
     };
 
-    FreeSpace::FreeSpace(const Scene &scene, int maxDepth) : scene_(scene), maxDepth_(maxDepth), impl_(std::make_shared<Impl>())
+    FreeSpace::FreeSpace(const Scene &scene, int maxDepth) : FreeSpace(scene, maxDepth, makeSceneBodies(scene))
     {
-        for (const auto &b : scene.bodies)
+    }
+
+    FreeSpace::FreeSpace(const Scene &scene, int maxDepth, std::vector<std::shared_ptr<CollisionBody>> bodies)
+      : scene_(scene), maxDepth_(maxDepth), impl_(std::make_shared<Impl>())
+    {
+        for (auto &cb : bodies)
         {
-            auto cb = makeCollisionBody(scene.file + ": body '" + b.name + "'", b.mesh);
-            cb->pose = b.pose;
-            auto obj = std::make_unique<fcl::CollisionObjectd>(cb->geometry, b.pose.linear(), b.pose.translation());
+            auto obj = std::make_unique<fcl::CollisionObjectd>(cb->geometry, cb->pose.linear(), cb->pose.translation());
             obj->computeAABB();
             impl_->manager.registerObject(obj.get());
             impl_->objects.push_back(std::move(obj));
@@ -60,7 +63,7 @@ namespace ompl_semantic
             state = Cell::State::Mixed;
         else
             for (const auto &b : impl_->bodies)
-                if (b->inside->contains(b->pose.inverse() * center))
+                if (b->inside->contains(b->inversePose * center))
                 {
                     state = Cell::State::Occupied;
                     break;

@@ -436,9 +436,10 @@ namespace ompl_semantic
                 lo = m1;
         }
         const double refined = 0.5 * (lo + hi);
-        if (gap(refined) > best)
+        const double refinedGap = gap(refined);
+        if (refinedGap > best)
         {
-            best = gap(refined);
+            best = refinedGap;
             angle = refined;
         }
         if (bestAngle)

@@ -184,6 +184,31 @@ namespace ompl_semantic
         return status;
     }
 
+    Eigen::Vector3d MultiLevelPlanner::goalPosition(const PathPlanningQuery &q) const
+    {
+        const InsertionRegion &r = q.region;
+        return r.pose(0.5 * (r.minDepth + r.maxDepth), r.orientation.targetRotations().front()).translation();
+    }
+
+    samplers::FunnelSpec MultiLevelPlanner::funnelSpec(const PathPlanningQuery &q) const
+    {
+        const double bodyRadius = std::max(env_->scene().body(q.object)->mesh.radius(), 1e-3);
+        const double clearance = std::max(q.clearance, 1e-5);
+        samplers::FunnelSpec spec;
+        spec.goalPosition = goalPosition(q);
+        spec.orientation = q.region.orientation;
+        spec.radius = funnelRadius_ > 0 ? funnelRadius_ : 4.0 * bodyRadius;
+        spec.angleAtRadius = angleAtRadius_;
+        // At the goal no point of the body may swing by more than half the clearance.
+        spec.angleAtGoal = angleAtGoal_ > 0 ? angleAtGoal_ : 0.5 * clearance / bodyRadius;
+        spec.uniformProbability = uniformProbability_;
+        spec.approachAxis = q.region.into;
+        spec.approachLength = spec.radius;
+        spec.axisProbability = axisProbability_;
+        spec.axisRadialFloor = 0.3 * clearance;
+        return spec;
+    }
+
     ob::PlannerStatus MultiLevelPlanner::solveDirect(const ob::PlannerTerminationCondition &ptc)
     {
         const ob::StateSpacePtr space = si_->getStateSpace();
@@ -193,20 +218,7 @@ namespace ompl_semantic
             auto q = std::dynamic_pointer_cast<PathPlanningQuery>(pdef_);
             if (!q)
                 throw ompl::Exception(getName(), "GO needs a PathPlanningQuery problem definition");
-            const RigidBody *body = env_->scene().body(q->object);
-            samplers::FunnelSpec spec;
-            const auto targets = q->region.orientation.targetRotations();
-            spec.goalPosition = q->region.pose(0.5 * (q->region.minDepth + q->region.maxDepth), targets.front()).translation();
-            spec.orientation = q->region.orientation;
-            const double len = 2.0 * body->mesh.radius();
-            spec.radius = funnelRadius_ > 0 ? funnelRadius_ : 2.0 * len;
-            spec.angleAtRadius = angleAtRadius_;
-            spec.angleAtGoal = angleAtGoal_ > 0 ? angleAtGoal_ : 0.5 * q->clearance / std::max(body->mesh.radius(), 1e-3);
-            spec.uniformProbability = uniformProbability_;
-            spec.approachAxis = q->region.into;
-            spec.approachLength = spec.radius;
-            spec.axisProbability = axisProbability_;
-            spec.axisRadialFloor = 0.3 * q->clearance;
+            const samplers::FunnelSpec spec = funnelSpec(*q);
             const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
             auto funnel = samplers::OrientationFunnelSampler::allocator(spec, seed);
             space->setStateSamplerAllocator([funnel, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
@@ -235,13 +247,11 @@ namespace ompl_semantic
             throw ompl::Exception(getName(), "the topological strategies need a PathPlanningQuery problem definition");
         const Scene &scene = env_->scene();
         const FreeSpace &fs = env_->freeSpace();
-        const RigidBody *body = scene.body(q->object);
         const ob::StateSpacePtr space = si_->getStateSpace();
         auto counter = samples_;
 
         const auto targets = q->region.orientation.targetRotations();
-        const Eigen::Vector3d goalPos =
-            q->region.pose(0.5 * (q->region.minDepth + q->region.maxDepth), targets.front()).translation();
+        const Eigen::Vector3d goalPos = goalPosition(*q);
         const std::vector<int> path = fs.topologicalPath(q->start.translation(), q->startPlaceIndex, goalPos,
                                                          q->goalPlaceIndex, [this](int p) { return placeCost(p); });
         if (path.empty())
@@ -268,7 +278,6 @@ namespace ompl_semantic
         space->copyState(current.get(), pdef_->getStartState(0));
         int keysFound = 0;
         const double clearance = std::max(q->clearance, 1e-5);
-        const double bodyRadius = std::max(body->mesh.radius(), 1e-3);
 
         for (std::size_t i = 0; i < steps.size(); ++i)
         {
@@ -346,15 +355,7 @@ namespace ompl_semantic
             region.places.push_back(sp);
             region.fallbackProbability = goalStep ? 0.02 : 0.05;
             if (options_.funnel)
-            {
-                samplers::FunnelSpec f;
-                f.goalPosition = goalPos;
-                f.orientation = q->region.orientation;
-                f.radius = funnelRadius_ > 0 ? funnelRadius_ : 4.0 * bodyRadius;
-                f.angleAtRadius = angleAtRadius_;
-                f.angleAtGoal = angleAtGoal_ > 0 ? angleAtGoal_ : 0.5 * clearance / bodyRadius;
-                region.orientation = f;
-            }
+                region.orientation = funnelSpec(*q);  // the region sampler uses its orientation part only
             const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
             ob::StateSamplerAllocator alloc;
             if (sp.cells.empty())

@@ -39,29 +39,29 @@ namespace ompl_semantic
         return std::max(pos, ang);
     }
 
+    void InsertionGoal::draw(ompl::base::State *st) const
+    {
+        const double depth = rng_.uniformReal(region_.minDepth, region_.maxDepth);
+        Eigen::Quaterniond q = targets_[rng_.uniformInt(0, static_cast<int>(targets_.size()) - 1)];
+        if (!region_.orientation.rollConstrained())
+        {
+            const Eigen::AngleAxisd roll(rng_.uniformReal(-M_PI, M_PI), region_.orientation.primary.worldTarget);
+            q = Eigen::Quaterniond(roll) * q;
+        }
+        poseToState(region_.pose(depth, q.normalized()), st);
+    }
+
     void InsertionGoal::sampleGoal(ompl::base::State *st) const
     {
-        if (!sampleValid(st, 100))
-        {
-            // Nothing valid in 100 tries: hand out an unverified sample; planners check validity themselves.
-            const double depth = rng_.uniformReal(region_.minDepth, region_.maxDepth);
-            Eigen::Quaterniond q = targets_[rng_.uniformInt(0, static_cast<int>(targets_.size()) - 1)];
-            poseToState(region_.pose(depth, q), st);
-        }
+        // Nothing valid in 100 tries: the last, unverified sample is handed out; planners check validity themselves.
+        sampleValid(st, 100);
     }
 
     bool InsertionGoal::sampleValid(ompl::base::State *st, unsigned attempts) const
     {
         for (unsigned i = 0; i < attempts; ++i)
         {
-            const double depth = rng_.uniformReal(region_.minDepth, region_.maxDepth);
-            Eigen::Quaterniond q = targets_[rng_.uniformInt(0, static_cast<int>(targets_.size()) - 1)];
-            if (!region_.orientation.rollConstrained())
-            {
-                const Eigen::AngleAxisd roll(rng_.uniformReal(-M_PI, M_PI), region_.orientation.primary.worldTarget);
-                q = Eigen::Quaterniond(roll) * q;
-            }
-            poseToState(region_.pose(depth, q.normalized()), st);
+            draw(st);
             if (si_->isValid(st))
                 return true;
         }

@@ -247,10 +247,7 @@ namespace ompl_semantic
         r.openingCenter = goal->openingCenter();
         r.into = -goal->openingDirection();
         const Eigen::Vector3d p = body->elements.pointingDirection.value_or(-Eigen::Vector3d::UnitZ()).normalized();
-        double lead = -1e300;
-        for (const auto &v : body->mesh.vertices)
-            lead = std::max(lead, v.dot(p));
-        r.leadBody = p * lead;
+        r.leadBody = p * body->extentAlong(p);
         const double holeDepth = goal->zMax - goal->zMin;
         const double bodyLength = std::max(body->length, 1e-3);
         r.maxDepth = std::min(holeDepth, bodyLength) * 0.9;

@@ -42,12 +42,16 @@ namespace ompl_semantic
         std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> geometry;
         std::shared_ptr<PointInMesh> inside;
         Eigen::Vector3d probe;  ///< one vertex of the body, body frame: inside another solid iff the body is buried in it
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< scene pose (for obstacles)
+        Eigen::Isometry3d inversePose = Eigen::Isometry3d::Identity();
         double radius = 0.0;
     };
 
     /** \brief Builds the FCL BVH of a mesh. \throws std::runtime_error naming \a what on an FCL error code. */
     std::shared_ptr<CollisionBody> makeCollisionBody(const std::string &what, const TriangleMesh &mesh);
+
+    /** \brief The collision bodies of every body of the scene at its scene pose, in the order of Scene::bodies. */
+    std::vector<std::shared_ptr<CollisionBody>> makeSceneBodies(const Scene &scene);
 
     /** \brief Collision world of one moving body against every other body of the scene at its scene pose:
         FCL broad phase (dynamic AABB tree) plus narrow phase (OBBRSS BVH), plus the containment test.
@@ -56,6 +60,9 @@ namespace ompl_semantic
     {
     public:
         CollisionWorld(const Scene &scene, const std::string &movingBody);
+        /** \brief Shares the already built \a bodies (from makeSceneBodies(scene)) instead of building them again. */
+        CollisionWorld(const Scene &scene, const std::string &movingBody,
+                       const std::vector<std::shared_ptr<CollisionBody>> &bodies);
 
         /** \brief True if the moving body at \a pose touches no obstacle and is not inside one. */
         bool isValid(const Eigen::Isometry3d &pose) const;

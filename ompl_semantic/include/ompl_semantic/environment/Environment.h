@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,6 +48,8 @@ namespace ompl_semantic
             divided by max(1, 2 r), r the body's radius, because OMPL's SE(3) distance adds the position change and
             half the rotation angle, and a rotation by theta moves a point at r by at most r theta. */
         double longestValidSegment(const std::string &body) const;
+        /** \brief The collision world of a movable body, built once and shared (it is thread-safe); for a fixed
+            body a new one. */
         std::shared_ptr<const CollisionWorld> collisionWorld(const std::string &movingBody) const;
 
         /** \brief The pose of \a body inside the hole \a place: its pointing direction against the hole's opening
@@ -56,6 +59,8 @@ namespace ompl_semantic
 
     private:
         Scene scene_;
+        std::vector<std::shared_ptr<CollisionBody>> bodies_;  ///< FCL geometry of every body, built once
+        std::map<std::string, std::shared_ptr<const CollisionWorld>> worlds_;  ///< per movable body
         std::unique_ptr<FreeSpace> freeSpace_;
         std::vector<Clearance> clearances_;
     };

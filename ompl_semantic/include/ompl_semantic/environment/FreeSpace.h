@@ -53,6 +53,8 @@ namespace ompl_semantic
     public:
         /** \param maxDepth finest octree depth; a cell at depth d has the workspace's size / 2^d. */
         FreeSpace(const Scene &scene, int maxDepth);
+        /** \brief As above, classifying cells against the already built \a bodies (from makeSceneBodies(scene)). */
+        FreeSpace(const Scene &scene, int maxDepth, std::vector<std::shared_ptr<struct CollisionBody>> bodies);
 
         const std::vector<Cell> &cells() const { return cells_; }
         /** \brief Indices of the free cells labelled with place \a place. */

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +52,16 @@ namespace ompl_semantic
         std::vector<HoleInfo> holes;  ///< for a block with holes
         std::string geometryType;    ///< box, cylinder, prism, polygon_prism, tipped_cylinder, block, mesh
         std::string meshFile;
+
+        /** \brief How far the body reaches along the body-frame direction \a dir: max over vertices of v . dir
+            (the leading point of an insertion along its pointing direction). */
+        double extentAlong(const Eigen::Vector3d &dir) const
+        {
+            double lead = -std::numeric_limits<double>::infinity();
+            for (const auto &v : mesh.vertices)
+                lead = std::max(lead, v.dot(dir));
+            return lead;
+        }
     };
 
     /** \brief A named region of free space (topological layer), with its semantic attributes. */

@@ -11,6 +11,7 @@
 
 #include "ompl_semantic/environment/Environment.h"
 #include "ompl_semantic/query/PathPlanningQuery.h"
+#include "ompl_semantic/samplers/FunnelSpec.h"
 
 namespace ompl_semantic
 {
@@ -76,6 +77,10 @@ namespace ompl_semantic
         ompl::base::PlannerStatus solveDirect(const ompl::base::PlannerTerminationCondition &ptc);
         ompl::base::PlannerStatus solveSteps(const ompl::base::PlannerTerminationCondition &ptc);
         ompl::base::PlannerPtr makeInner() const;
+        /** The object's origin at the middle of the goal region. */
+        Eigen::Vector3d goalPosition(const PathPlanningQuery &q) const;
+        /** The funnel (orientation schedule and approach-axis bias) towards the query's goal region. */
+        samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q) const;
         double placeCost(int place) const;
 
         std::shared_ptr<const Environment> env_;

@@ -58,6 +58,8 @@ namespace ompl_semantic
         bool sampleValid(ompl::base::State *st, unsigned attempts) const;
 
     private:
+        /** One goal pose on the axis at a random depth and symmetric (or, for a free roll, random) orientation. */
+        void draw(ompl::base::State *st) const;
         InsertionRegion region_;
         std::vector<Eigen::Quaterniond> targets_;
         mutable ompl::RNG rng_;
