@@ -530,6 +530,17 @@ namespace ompl_semantic::datalog
             }
         }
 
+        /** The constant and bound arguments of \a op, in argument order (relations have at most 32). */
+        inline void boundKey(const Op &op, std::uint32_t *key) const
+        {
+            std::size_t nk = 0;
+            for (const auto &a : op.args)
+                if (a.kind == ArgSpec::Const)
+                    key[nk++] = a.v;
+                else if (a.kind == ArgSpec::Bound)
+                    key[nk++] = env[a.v];
+        }
+
         inline bool bindTuple(const Op &op, const std::uint32_t *t)
         {
             const std::size_t n = op.args.size();
@@ -593,12 +604,7 @@ namespace ompl_semantic::datalog
             Index &ix = *op.index;
             ix.catchUp(r);
             std::uint32_t key[32];
-            std::size_t nk = 0;
-            for (const auto &a : op.args)
-                if (a.kind == ArgSpec::Const)
-                    key[nk++] = a.v;
-                else if (a.kind == ArgSpec::Bound)
-                    key[nk++] = env[a.v];
+            boundKey(op, key);
             for (std::uint32_t t = ix.find(r, key); t != NONE; t = ix.next[t])
             {
                 if (t >= hi)
@@ -618,12 +624,7 @@ namespace ompl_semantic::datalog
         {
             Relation &r = kb.rels[op.rel];
             std::uint32_t key[32];
-            std::size_t nk = 0;
-            for (const auto &a : op.args)
-                if (a.kind == ArgSpec::Const)
-                    key[nk++] = a.v;
-                else if (a.kind == ArgSpec::Bound)
-                    key[nk++] = env[a.v];
+            boundKey(op, key);
             if (op.fullKey)
             {
                 std::uint32_t t = r.find(key);

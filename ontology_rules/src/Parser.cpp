@@ -1,6 +1,7 @@
 // Datalog text parser: clauses, bodies, expressions. Hand-written recursive descent.
 #include <cctype>
 #include <cstdlib>
+#include <type_traits>
 
 #include "Ast.h"
 
@@ -330,37 +331,31 @@ namespace ompl_semantic::datalog::detail
                     fail("an expression (function calls are not supported; use a host predicate)");
                 return term();
             }
-            Expr mul()
+            /** A left-associative chain of \a operand separated by the operators \a a or \a b. */
+            template <class Operand>
+            Expr binaryChain(const char *a, const char *b, Operand operand)
             {
-                Expr e = primary();
-                while (isPunct("*") || isPunct("/"))
+                Expr e = (this->*operand)();
+                while (isPunct(a) || isPunct(b))
                 {
                     Token op = next();
-                    Expr b;
-                    b.kind = Expr::Kind::Binary;
-                    b.op = op.text[0];
-                    b.loc = e.loc;
-                    b.kids.push_back(std::move(e));
-                    b.kids.push_back(primary());
-                    e = std::move(b);
+                    Expr bin;
+                    bin.kind = Expr::Kind::Binary;
+                    bin.op = op.text[0];
+                    bin.loc = e.loc;
+                    bin.kids.push_back(std::move(e));
+                    bin.kids.push_back((this->*operand)());
+                    e = std::move(bin);
                 }
                 return e;
             }
+            Expr mul()
+            {
+                return binaryChain("*", "/", &std::remove_reference_t<decltype(*this)>::primary);
+            }
             Expr expr()
             {
-                Expr e = mul();
-                while (isPunct("+") || isPunct("-"))
-                {
-                    Token op = next();
-                    Expr b;
-                    b.kind = Expr::Kind::Binary;
-                    b.op = op.text[0];
-                    b.loc = e.loc;
-                    b.kids.push_back(std::move(e));
-                    b.kids.push_back(mul());
-                    e = std::move(b);
-                }
-                return e;
+                return binaryChain("+", "-", &std::remove_reference_t<decltype(*this)>::mul);
             }
 
             static bool isAggOp(const std::string &s)

@@ -110,23 +110,31 @@ namespace ompl_semantic::datalog::detail
         }
     }
 
+    namespace
+    {
+        /** Doubles an open-addressing table of (hash << 32 | id + 1) entries. Positions come from the stored
+            hash: no tuple is read, and old slots map to nearly increasing new slots (cache friendly). */
+        void growTable(BigVector<std::uint64_t> &table)
+        {
+            const std::size_t cap = table.empty() ? 16 : table.size() * 2;
+            BigVector<std::uint64_t> nt(cap, 0);
+            const std::size_t mask = cap - 1;
+            for (std::uint64_t e : table)
+            {
+                if (e == 0)
+                    continue;
+                std::size_t pos = (e >> 32) & mask;
+                while (nt[pos] != 0)
+                    pos = (pos + 1) & mask;
+                nt[pos] = e;
+            }
+            table.swap(nt);
+        }
+    }  // namespace
+
     void Relation::grow()
     {
-        std::size_t cap = table.empty() ? 16 : table.size() * 2;
-        BigVector<std::uint64_t> nt(cap, 0);
-        std::size_t mask = cap - 1;
-        // positions come from the stored hash: no tuple is read, and old slots map to nearly
-        // increasing new slots (cache friendly)
-        for (std::uint64_t e : table)
-        {
-            if (e == 0)
-                continue;
-            std::size_t pos = (e >> 32) & mask;
-            while (nt[pos] != 0)
-                pos = (pos + 1) & mask;
-            nt[pos] = e;
-        }
-        table.swap(nt);
+        growTable(table);
     }
 
     void Relation::reserve(std::size_t n)
@@ -183,22 +191,9 @@ namespace ompl_semantic::datalog::detail
         return hashTuple(key, cols.size());
     }
 
-    void Index::grow(const Relation &r)
+    void Index::grow(const Relation &)
     {
-        std::size_t cap = table.empty() ? 16 : table.size() * 2;
-        BigVector<std::uint64_t> nt(cap, 0);
-        std::size_t mask = cap - 1;
-        (void)r;
-        for (std::uint64_t e : table)
-        {
-            if (e == 0)
-                continue;
-            std::size_t pos = (e >> 32) & mask;
-            while (nt[pos] != 0)
-                pos = (pos + 1) & mask;
-            nt[pos] = e;
-        }
-        table.swap(nt);
+        growTable(table);
     }
 
     void Index::catchUp(const Relation &r)
