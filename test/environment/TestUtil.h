@@ -1,14 +1,28 @@
 #pragma once
 // Helpers shared by the environment tests: per-test scratch directories and file writing.
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <fstream>
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "ompl_semantic/environment/Environment.h"
+
 namespace ompl_semantic_test
 {
+    /** The environment of a scene, loaded once per process: building the octree is the expensive part. */
+    inline const ompl_semantic::Environment &cachedEnvironment(const std::string &path)
+    {
+        static std::map<std::string, std::unique_ptr<ompl_semantic::Environment>> cache;
+        auto &e = cache[path];
+        if (!e)
+            e = ompl_semantic::Environment::load(path);
+        return *e;
+    }
+
     /** A fresh directory under ::testing::TempDir(), removed when the object goes out of scope. */
     class ScratchDir
     {

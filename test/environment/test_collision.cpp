@@ -18,14 +18,9 @@ namespace ob = ompl::base;
 
 namespace
 {
-    // Environments are loaded once per process: building the octree is the expensive part.
     const Environment &env(const std::string &path)
     {
-        static std::map<std::string, std::unique_ptr<Environment>> cache;
-        auto &e = cache[path];
-        if (!e)
-            e = Environment::load(path);
-        return *e;
+        return ompl_semantic_test::cachedEnvironment(path);
     }
     const Environment &pen()
     {

@@ -18,11 +18,7 @@ namespace
 {
     const Environment &env(const std::string &path)
     {
-        static std::map<std::string, std::unique_ptr<Environment>> cache;
-        auto &e = cache[path];
-        if (!e)
-            e = Environment::load(path);
-        return *e;
+        return ompl_semantic_test::cachedEnvironment(path);
     }
 
     int placeIndex(const Scene &s, const std::string &name)
