@@ -30,6 +30,7 @@ namespace ompl_semantic::cli
             std::string out = ".";
             bool json = false;
             bool verbose = false;
+            std::vector<std::string> params;
         } opt;
     }  // namespace
 
@@ -45,6 +46,7 @@ namespace ompl_semantic::cli
         cmd->add_option("--out", opt.out, "directory for the path file");
         cmd->add_flag("--json", opt.json, "print one JSON object");
         cmd->add_flag("--verbose", opt.verbose, "OMPL's informational messages");
+        cmd->add_option("--param", opt.params, "a planner parameter NAME=VALUE (repeatable; see the declared parameters)");
     }
 
     int runPlan()
@@ -81,6 +83,21 @@ namespace ompl_semantic::cli
 
         auto planner = std::make_shared<MultiLevelPlanner>(si, env, strategy, strategyOptions(strategy));
         planner->setInnerPlanner(inner);
+        for (const auto &p : opt.params)
+        {
+            const auto eq = p.find('=');
+            if (eq == std::string::npos || !planner->params().hasParam(p.substr(0, eq)))
+            {
+                std::vector<std::string> names;
+                planner->params().getParamNames(names);
+                std::string known;
+                for (const auto &n : names)
+                    known += (known.empty() ? "" : ", ") + n;
+                throw InputError({"--param"}, "'" + p + "': not NAME=VALUE with a parameter of " + strategy + " (known: " + known + ")");
+            }
+            if (!planner->params().setParam(p.substr(0, eq), p.substr(eq + 1)))
+                throw InputError({"--param"}, "'" + p + "': value rejected by " + strategy);
+        }
         planner->setProblemDefinition(query);
         planner->setup();
         const auto t0 = std::chrono::steady_clock::now();

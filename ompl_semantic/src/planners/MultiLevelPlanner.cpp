@@ -98,8 +98,12 @@ namespace ompl_semantic
                                  &MultiLevelPlanner::getFunnelAngleAtRadius, "0.:0.01:3.1416");
             declareParam<double>("funnel_angle_at_goal", this, &MultiLevelPlanner::setFunnelAngleAtGoal,
                                  &MultiLevelPlanner::getFunnelAngleAtGoal, "0.:0.001:3.1416");
+            declareParam<std::string>("funnel_profile", this, &MultiLevelPlanner::setFunnelProfile,
+                                      &MultiLevelPlanner::getFunnelProfile);
             declareParam<double>("axis_probability", this, &MultiLevelPlanner::setAxisProbability,
                                  &MultiLevelPlanner::getAxisProbability, "0.:.05:1.");
+            declareParam<double>("axis_slope", this, &MultiLevelPlanner::setAxisSlope, &MultiLevelPlanner::getAxisSlope,
+                                 "0.:.01:1.");
             declareParam<double>("uniform_probability", this, &MultiLevelPlanner::setUniformProbability,
                                  &MultiLevelPlanner::getUniformProbability, "0.:.01:1.");
         }
@@ -118,6 +122,13 @@ namespace ompl_semantic
         if (!plannerRegistry().count(name))
             allocatePlanner(name, si_);  // throws, listing the known planners
         inner_ = name;
+    }
+
+    void MultiLevelPlanner::setFunnelProfile(const std::string &p)
+    {
+        if (p != "linear" && p != "quadratic" && p != "exponential")
+            throw ompl::Exception(getName(), "funnel_profile must be linear, quadratic or exponential, not '" + p + "'");
+        profile_ = p;
     }
 
     void MultiLevelPlanner::clear()
@@ -199,6 +210,9 @@ namespace ompl_semantic
         spec.orientation = q.region.orientation;
         spec.radius = funnelRadius_ > 0 ? funnelRadius_ : 4.0 * bodyRadius;
         spec.angleAtRadius = angleAtRadius_;
+        spec.profile = profile_ == "quadratic"     ? samplers::FunnelSpec::Profile::Quadratic
+                       : profile_ == "exponential" ? samplers::FunnelSpec::Profile::Exponential
+                                                   : samplers::FunnelSpec::Profile::Linear;
         // At the goal no point of the body may swing by more than half the clearance.
         spec.angleAtGoal = angleAtGoal_ > 0 ? angleAtGoal_ : 0.5 * clearance / bodyRadius;
         spec.uniformProbability = uniformProbability_;
@@ -206,6 +220,7 @@ namespace ompl_semantic
         spec.approachLength = spec.radius;
         spec.axisProbability = axisProbability_;
         spec.axisRadialFloor = 0.3 * clearance;
+        spec.axisRadialSlope = axisSlope_;
         return spec;
     }
 

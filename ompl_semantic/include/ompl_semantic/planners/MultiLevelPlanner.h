@@ -61,8 +61,14 @@ namespace ompl_semantic
         double getFunnelAngleAtGoal() const { return angleAtGoal_; }
         void setAxisProbability(double p) { axisProbability_ = p; }
         double getAxisProbability() const { return axisProbability_; }
+        /** \brief Radial spread of approach-axis samples per metre along the axis (std = slope * distance). */
+        void setAxisSlope(double s) { axisSlope_ = s; }
+        double getAxisSlope() const { return axisSlope_; }
         void setUniformProbability(double p) { uniformProbability_ = p; }
         double getUniformProbability() const { return uniformProbability_; }
+        /** \brief linear, quadratic or exponential (the funnel's half-angle between the radius and the goal). */
+        void setFunnelProfile(const std::string &p);
+        const std::string &getFunnelProfile() const { return profile_; }
         void setNarrowCost(double c) { narrowCost_ = c; }
         double getNarrowCost() const { return narrowCost_; }
         void setKeyAttempts(unsigned n) { keyAttempts_ = n; }
@@ -91,9 +97,11 @@ namespace ompl_semantic
         double funnelRadius_ = 0.0;  ///< 0: twice the body's length
         double angleAtRadius_ = 1.5707963267948966;
         double angleAtGoal_ = 0.0;   ///< 0: derived from the clearance
-        double axisProbability_ = 0.3;
+        double axisProbability_ = 0.6;
         double uniformProbability_ = 0.05;
+        double axisSlope_ = 0.02;
         double narrowCost_ = 10.0;
+        std::string profile_ = "exponential";
         unsigned keyAttempts_ = 200;
         ompl::RNG rng_;
         std::map<std::string, std::string> properties_;
