@@ -7,6 +7,7 @@ namespace ompl_semantic::cli
         addCheckCommand(app);
         addPlanCommand(app);
         addQueryCommand(app);
+        addBenchCommand(app);
     }
 
     int runSelected(CLI::App &app)
@@ -17,6 +18,8 @@ namespace ompl_semantic::cli
             return runPlan();
         if (app.got_subcommand("query"))
             return runQuery();
+        if (app.got_subcommand("bench"))
+            return runBench();
         return 2;
     }
 }  // namespace ompl_semantic::cli

@@ -15,4 +15,6 @@ namespace ompl_semantic::cli
     int runPlan();
     void addQueryCommand(CLI::App &app);
     int runQuery();
+    void addBenchCommand(CLI::App &app);
+    int runBench();
 }  // namespace ompl_semantic::cli

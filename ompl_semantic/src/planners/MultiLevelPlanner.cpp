@@ -11,6 +11,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_semantic/environment/CollisionWorld.h"
+#include "ompl_semantic/planners/CountingSampler.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/samplers/KeyConfigurationSampler.h"
 #include "ompl_semantic/samplers/OrientationFunnelSampler.h"
@@ -23,35 +24,6 @@ namespace ompl_semantic
 
     namespace
     {
-        /** Delegates to another sampler and counts every state drawn, valid or not. */
-        class CountingSampler : public ob::StateSampler
-        {
-        public:
-            CountingSampler(const ob::StateSpace *space, ob::StateSamplerPtr inner, std::shared_ptr<std::uint64_t> count)
-              : ob::StateSampler(space), inner_(std::move(inner)), count_(std::move(count))
-            {
-            }
-            void sampleUniform(ob::State *state) override
-            {
-                ++*count_;
-                inner_->sampleUniform(state);
-            }
-            void sampleUniformNear(ob::State *state, const ob::State *near, double distance) override
-            {
-                ++*count_;
-                inner_->sampleUniformNear(state, near, distance);
-            }
-            void sampleGaussian(ob::State *state, const ob::State *mean, double stdDev) override
-            {
-                ++*count_;
-                inner_->sampleGaussian(state, mean, stdDev);
-            }
-
-        private:
-            ob::StateSamplerPtr inner_;
-            std::shared_ptr<std::uint64_t> count_;
-        };
-
         double seconds(std::chrono::steady_clock::time_point since)
         {
             return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();

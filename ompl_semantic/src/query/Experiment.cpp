@@ -98,6 +98,7 @@ namespace ompl_semantic
             e.seed = static_cast<std::uint32_t>(seed);
             p.finish();
         }
+        top.optional("campaign");  // read by loadCampaign
         top.finish();
         return e;
     }

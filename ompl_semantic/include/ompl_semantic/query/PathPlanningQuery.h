@@ -51,7 +51,8 @@ namespace ompl_semantic
         InsertionGoal(const ompl::base::SpaceInformationPtr &si, InsertionRegion region, std::uint_fast32_t seed);
         double distanceGoal(const ompl::base::State *st) const override;
         void sampleGoal(ompl::base::State *st) const override;
-        unsigned int maxSampleCount() const override { return 1000000u; }
+        /** \brief Bounded, because planners such as BIT* draw every goal sample the goal offers while they set up. */
+        unsigned int maxSampleCount() const override { return 100u; }
         bool couldSample() const override { return true; }
         const InsertionRegion &region() const { return region_; }
         /** \brief A valid goal state drawn with up to \a attempts tries; false if none was valid. */

@@ -1,0 +1,23 @@
+# Campaign of use-case 1 (paper 4.2, Fig. 11): insert the pen into the penbox with the five strategies and
+# the stock OMPL planners. Run: ompl-semantic bench config/pen_penbox.yaml --out out/pen
+scene: ../scenes/pen_penbox/scene.yaml
+actions:
+  - {id: insert_pen, identity: insert, object: pen1, reference: penbox1, constraints: [point_to]}
+campaign:
+  runs: 20
+  time: 60
+  memory: 4096
+  seed: 1
+  planners:
+    - {strategy: G}
+    - {strategy: GT}
+    - {strategy: GTS}
+    - {strategy: GO}
+    - {strategy: GTO}
+    - {planner: RRT}
+    - {planner: RRTConnect}
+    - {planner: KPIECE1}
+    # BITstar is left out: in OMPL 1.5.2 on this SE(3) problem its informed sampler loops without checking
+    # the time limit (seen in gdb: PathLengthDirectInfSampler::sampleUniform), which stalls the campaign.
+    # Add it with --only or a line "- {planner: BITstar}" to see it.
+    - {name: PRM_bridge, planner: PRM, valid_state_sampler: bridge_test}

@@ -1,0 +1,25 @@
+# Campaign of use-case 2 (paper 4.3, Figs. 17-18): the four insertions of the shape sorter.
+# Run: ompl-semantic bench config/shape_sorter.yaml --out out/sorter
+scene: ../scenes/shape_sorter/scene.yaml
+actions:
+  - {id: insert_o2, identity: insert, object: O2, reference: O1, constraints: [shape_aligned]}
+  - {id: insert_o3, identity: insert, object: O3, reference: O1, constraints: [shape_aligned]}
+  - {id: insert_o4, identity: insert, object: O4, reference: O1, constraints: [shape_aligned]}
+  - {id: insert_o5, identity: insert, object: O5, reference: O1, constraints: [shape_aligned]}
+campaign:
+  runs: 20
+  time: 60
+  memory: 4096
+  seed: 1
+  planners:
+    - {strategy: G}
+    - {strategy: GT}
+    - {strategy: GTS}
+    - {strategy: GO}
+    - {strategy: GTO}
+    - {planner: RRTConnect}
+    - {planner: KPIECE1}
+    # BITstar is left out: in OMPL 1.5.2 on this SE(3) problem its informed sampler loops without checking
+    # the time limit (seen in gdb: PathLengthDirectInfSampler::sampleUniform), which stalls the campaign.
+    # Add it with --only or a line "- {planner: BITstar}" to see it.
+    - {name: PRM_bridge, planner: PRM, valid_state_sampler: bridge_test}
