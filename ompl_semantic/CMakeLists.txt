@@ -1,6 +1,7 @@
 # The environment model, query constructor, strategy planners, experiments and the CLI.
 file(GLOB_RECURSE OMPL_SEMANTIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER OMPL_SEMANTIC_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
+find_package(nlohmann_json REQUIRED)
 add_library(ompl_semantic_core ${OMPL_SEMANTIC_SOURCES})
 add_library(ompl_semantic::ompl_semantic ALIAS ompl_semantic_core)
 set_target_properties(ompl_semantic_core PROPERTIES EXPORT_NAME ompl_semantic OUTPUT_NAME ompl_semantic)
@@ -9,7 +10,7 @@ target_include_directories(ompl_semantic_core PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_semantic_core
     PUBLIC ompl_semantic::datalog ompl_semantic::samplers ompl::ompl fcl Eigen3::Eigen yaml-cpp::yaml-cpp
-    PRIVATE assimp::assimp Boost::graph)
+    PRIVATE assimp::assimp Boost::graph $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 file(GLOB OMPL_SEMANTIC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 if(OMPL_SEMANTIC_CLI_SOURCES)

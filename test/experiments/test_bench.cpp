@@ -6,7 +6,21 @@
 #include <regex>
 #include <sstream>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <thread>
+#include <tuple>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+extern char **environ;
 
 namespace fs = std::filesystem;
 
@@ -68,6 +82,12 @@ TEST(Bench, TinyCampaignWritesEveryOutput)
     std::string counts = fgets(buf.data(), buf.size(), p) ? buf.data() : "";
     pclose(p);
     EXPECT_EQ(counts, "6|6|6\n");
+    // Every run's seed is recorded, and they differ.
+    p = popen(("sqlite3 '" + out + "/results.db' 'select count(distinct seed), min(seed) > 0 from runs'").c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    counts = fgets(buf.data(), buf.size(), p) ? buf.data() : "";
+    pclose(p);
+    EXPECT_EQ(counts, "6|1\n");
 }
 
 TEST(Bench, UnknownParameterIsLocatedAndNamesTheKnownOnes)
@@ -89,4 +109,214 @@ TEST(Bench, OutOfRangeParameterAndUnknownPlannerAreBadInput)
     r = cli("bench " + write("dup.yaml", campaign("    - {strategy: G}\n    - {strategy: G}\n")) + " --quiet");
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(std::regex_search(r.output, std::regex("two planners are named 'G'"))) << r.output;
+}
+
+namespace
+{
+    /** What decides a run, and what a seed must reproduce: its seed, whether it solved, and its path. */
+    using RunKey = std::tuple<std::string, std::string, int>;
+    struct RunOutcome
+    {
+        std::uint32_t seed = 0;
+        std::string solved, path;
+        bool operator==(const RunOutcome &o) const { return seed == o.seed && solved == o.solved && path == o.path; }
+    };
+
+    std::map<RunKey, RunOutcome> recordedRuns(const std::string &out)
+    {
+        std::map<RunKey, RunOutcome> runs;
+        if (!fs::is_directory(fs::path(out) / "runs"))
+            return runs;
+        for (const auto &e : fs::recursive_directory_iterator(fs::path(out) / "runs"))
+        {
+            if (!e.is_regular_file() || e.path().extension() != ".json")
+                continue;
+            std::ifstream in(e.path());
+            const nlohmann::json r = nlohmann::json::parse(in);
+            runs[{r["action"], r["planner"], r["run"]}] = {r["seed"], r["properties"]["solved BOOLEAN"], r.value("path", "")};
+        }
+        return runs;
+    }
+
+    std::size_t recordCount(const std::string &out)
+    {
+        std::size_t n = 0;
+        if (fs::is_directory(fs::path(out) / "runs"))
+            for (const auto &e : fs::recursive_directory_iterator(fs::path(out) / "runs"))
+                n += e.is_regular_file() && e.path().extension() == ".json";
+        return n;
+    }
+
+    std::string readAll(const std::string &file)
+    {
+        std::ifstream in(file);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    /** Starts `ompl-semantic bench ...` in the background; stdout and stderr go to \a log. */
+    pid_t spawnBench(const std::vector<std::string> &args, const std::string &log)
+    {
+        std::vector<std::string> argv = {OMPL_SEMANTIC_CLI, "bench"};
+        argv.insert(argv.end(), args.begin(), args.end());
+        std::vector<char *> cargv;
+        for (auto &a : argv)
+            cargv.push_back(a.data());
+        cargv.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_adddup2(&actions, 1, 2);
+        pid_t pid = -1;
+        if (posix_spawn(&pid, cargv[0], &actions, nullptr, cargv.data(), environ) != 0)
+            pid = -1;
+        posix_spawn_file_actions_destroy(&actions);
+        return pid;
+    }
+
+    /** Waits until \a out holds at least \a n finished runs (or the process ended); false on timeout. */
+    bool waitForRecords(const std::string &out, std::size_t n, pid_t pid)
+    {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+        while (std::chrono::steady_clock::now() < deadline)
+        {
+            if (recordCount(out) >= n)
+                return true;
+            int status = 0;
+            if (waitpid(pid, &status, WNOHANG) == pid)
+                return false;
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        return false;
+    }
+
+    /** GTO runs first (fast), then G, which never solves in 1 s at 2 % clearance: a kill lands in a G run. */
+    class Resumable : public ::testing::Test
+    {
+    protected:
+        static void SetUpTestSuite()
+        {
+            file_ = new std::string(write("resumable.yaml", campaign("    - {strategy: GTO}\n    - {strategy: G}\n")));
+            full_ = new std::string((fs::path(::testing::TempDir()) / "bench_full").string());
+            fs::remove_all(*full_);
+            const CliRun r = cli("bench " + *file_ + " --runs 3 --out " + *full_ + " --quiet");
+            ASSERT_EQ(r.status, 0) << r.output;
+        }
+        static std::string *file_, *full_;
+    };
+    std::string *Resumable::file_ = nullptr;
+    std::string *Resumable::full_ = nullptr;
+}  // namespace
+
+TEST_F(Resumable, UninterruptedCampaignSolvesGtoAndReproducesItsPathsFromTheSeeds)
+{
+    const auto runs = recordedRuns(*full_);
+    ASSERT_EQ(runs.size(), 6u);
+    for (int r = 0; r < 3; ++r)
+    {
+        EXPECT_EQ(runs.at({"insert_o4", "GTO", r}).solved, "1");
+        EXPECT_FALSE(runs.at({"insert_o4", "GTO", r}).path.empty());
+    }
+    // The same seeds again, in another directory: the same paths.
+    const std::string again = (fs::path(::testing::TempDir()) / "bench_again").string();
+    fs::remove_all(again);
+    const CliRun r = cli("bench " + *file_ + " --runs 3 --only GTO --out " + again + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto rerun = recordedRuns(again);
+    ASSERT_EQ(rerun.size(), 3u);
+    for (const auto &[key, outcome] : rerun)
+        EXPECT_EQ(outcome, runs.at(key)) << std::get<1>(key) << " run " << std::get<2>(key);
+    EXPECT_TRUE(std::regex_search(readAll(again + "/summary.md"), std::regex("Incomplete: 3 of 6 runs")));
+}
+
+TEST_F(Resumable, KilledCampaignKeepsItsFinishedRunsAndResumeCompletesIt)
+{
+    const std::string out = (fs::path(::testing::TempDir()) / "bench_killed").string();
+    fs::remove_all(out);
+    const pid_t pid = spawnBench({*file_, "--runs", "3", "--out", out, "--quiet"}, out + ".txt");
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(waitForRecords(out, 4, pid)) << readAll(out + ".txt");
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    const std::size_t kept = recordCount(out);
+    EXPECT_GE(kept, 4u);
+    EXPECT_LT(kept, 6u) << "the kill came after the campaign ended; the test proves nothing";
+    for (const auto &e : fs::recursive_directory_iterator(out))
+        EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "half-written file left: " << e.path();
+
+    CliRun r = cli("bench " + *file_ + " --runs 3 --out " + out + " --quiet");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("already holds [0-9]+ finished runs; pass --resume"))) << r.output;
+    r = cli("bench " + *file_ + " --runs 4 --out " + out + " --quiet --resume");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("campaign.json: holds runs of another campaign \\(it differs in runs \\(3 there, 4 here\\)"))) << r.output;
+
+    r = cli("bench " + *file_ + " --runs 3 --out " + out + " --resume");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex(std::to_string(kept) + " runs were already finished"))) << r.output;
+    EXPECT_EQ(recordedRuns(out), recordedRuns(*full_));
+    EXPECT_FALSE(std::regex_search(readAll(out + "/summary.md"), std::regex("Incomplete")));
+}
+
+TEST_F(Resumable, SigtermStopsTheCurrentRunAndKeepsTheFinishedOnes)
+{
+    const std::string out = (fs::path(::testing::TempDir()) / "bench_sigterm").string();
+    fs::remove_all(out);
+    const pid_t pid = spawnBench({*file_, "--runs", "3", "--out", out, "--quiet"}, out + ".txt");
+    ASSERT_GT(pid, 0);
+    ASSERT_TRUE(waitForRecords(out, 4, pid)) << readAll(out + ".txt");
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
+    const std::string log = readAll(out + ".txt");
+    if (WEXITSTATUS(status) == 0)
+        GTEST_SKIP() << "the campaign ended before the signal arrived";
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << log;
+    EXPECT_TRUE(std::regex_search(log, std::regex("interrupted by SIGTERM; .* --resume"))) << log;
+    const std::size_t kept = recordCount(out);
+    EXPECT_GE(kept, 4u);
+    EXPECT_LT(kept, 6u);
+    const auto runs = recordedRuns(out), full = recordedRuns(*full_);
+    for (const auto &[key, outcome] : runs)
+        EXPECT_EQ(outcome, full.at(key));
+    EXPECT_TRUE(std::regex_search(readAll(out + "/summary.md"), std::regex("Incomplete: " + std::to_string(kept) + " of 6 runs")));
+}
+
+TEST_F(Resumable, TwoShardsMergedEqualTheUnshardedCampaign)
+{
+    const std::string base = (fs::path(::testing::TempDir()) / "bench_shard").string();
+    for (const char *s : {"1", "2", "m"})
+        fs::remove_all(base + s);
+    CliRun r = cli("bench " + *file_ + " --runs 3 --shard 1/2 --out " + base + "1 --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    r = cli("bench " + *file_ + " --runs 3 --shard 2/2 --out " + base + "2 --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto one = recordedRuns(base + "1"), two = recordedRuns(base + "2");
+    EXPECT_EQ(one.size() + two.size(), 6u);
+    for (const auto &[key, outcome] : one)
+        EXPECT_EQ(two.count(key), 0u) << "a run in both shards";
+    r = cli("merge " + base + "1 " + base + "2 --out " + base + "m");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(recordedRuns(base + "m"), recordedRuns(*full_));
+    const std::string summary = readAll(base + "m/summary.md");
+    EXPECT_TRUE(std::regex_search(summary, std::regex("\\| GTO \\| 3/3 \\|"))) << summary;
+    EXPECT_TRUE(std::regex_search(summary, std::regex("\\| G \\| 0/3 \\|"))) << summary;
+    for (const char *f : {"insert_o4.log", "results.db", "time.png", "samples.png"})
+        EXPECT_TRUE(fs::exists(fs::path(base + "m") / f)) << f;
+
+    // Shards of different campaigns do not merge.
+    const std::string other = base + "_other";
+    fs::remove_all(other);
+    r = cli("bench " + *file_ + " --runs 1 --only GTO --out " + other + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    r = cli("merge " + base + "1 " + other + " --out " + base + "x");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("campaign.json: belongs to another campaign .*differ in runs"))) << r.output;
+    r = cli("bench " + *file_ + " --shard 3/2 --out " + base + "y --quiet");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("--shard takes I/N with 1 <= I <= N"))) << r.output;
 }

@@ -1,4 +1,6 @@
-// ompl-semantic bench CAMPAIGN.yaml [--runs N] [--time S] [--out DIR] [--only NAME,...]
+// ompl-semantic bench CAMPAIGN.yaml [--runs N] [--time S] [--out DIR] [--only NAME,...] [--resume] [--shard I/N]
+// ompl-semantic merge DIR... --out DIR
+#include <csignal>
 #include <iostream>
 
 #include <ompl/util/Console.h>
@@ -7,6 +9,7 @@
 #include "Commands.h"
 #include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/experiments/Campaign.h"
+#include "ompl_semantic/planners/StopRequest.h"
 
 namespace ompl_semantic::cli
 {
@@ -15,7 +18,35 @@ namespace ompl_semantic::cli
         std::string campaignFile;
         BenchOptions options;
         std::string only;
+        std::string shard;
         bool quiet = false;
+        std::vector<std::string> mergeDirs;
+        std::string mergeOut;
+
+        volatile std::sig_atomic_t caughtSignal = 0;
+
+        /** The first SIGINT or SIGTERM stops the current run and lets the campaign keep what it finished; a second
+            one ends the process at once (finished runs are on disk already, each written atomically). */
+        void onSignal(int signal)
+        {
+            if (caughtSignal != 0)
+            {
+                std::signal(signal, SIG_DFL);
+                std::raise(signal);
+                return;
+            }
+            caughtSignal = signal;
+            requestStop();
+        }
+
+        void installSignalHandlers()
+        {
+            struct sigaction action = {};
+            action.sa_handler = onSignal;
+            sigemptyset(&action.sa_mask);
+            sigaction(SIGINT, &action, nullptr);
+            sigaction(SIGTERM, &action, nullptr);
+        }
     }  // namespace
 
     void addBenchCommand(CLI::App &app)
@@ -26,21 +57,25 @@ namespace ompl_semantic::cli
         cmd->add_option("--time", options.time, "time limit per run in seconds")->check(CLI::PositiveNumber);
         cmd->add_option("--out", options.out, "output directory");
         cmd->add_option("--only", only, "comma-separated planner names");
+        cmd->add_flag("--resume", options.resume, "complete the campaign in --out, skipping its finished runs");
+        cmd->add_option("--shard", shard, "run the I-th of N deterministic parts of the campaign (I/N, 1-based)")
+            ->check([](const std::string &s) -> std::string {
+                unsigned i = 0, n = 0;
+                char slash = 0, extra = 0;
+                if (std::sscanf(s.c_str(), "%u%c%u%c", &i, &slash, &n, &extra) != 3 || slash != '/' || i < 1 || i > n)
+                    return "--shard takes I/N with 1 <= I <= N, e.g. 2/8; got '" + s + "'";
+                return {};
+            });
         cmd->add_flag("--quiet", quiet, "no progress line");
+
+        CLI::App *merge = app.add_subcommand("merge", "Combine the output directories of campaign shards into one");
+        merge->add_option("dirs", mergeDirs, "the --out directories of `bench --shard` runs")->required()->check(CLI::ExistingDirectory);
+        merge->add_option("--out", mergeOut, "the combined directory (may be one of the inputs)")->required();
     }
 
     int runBench()
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        // The seed must be set before any RNG of the process exists, i.e. before loadCampaign builds planners;
-        // loadCampaign validates it.
-        {
-            const YAML::Node root = loadYamlFile(campaignFile);
-            std::uint32_t seed = 1;
-            if (root.IsMap() && root["campaign"] && root["campaign"].IsMap() && root["campaign"]["seed"])
-                seed = static_cast<std::uint32_t>(std::strtoul(root["campaign"]["seed"].Scalar().c_str(), nullptr, 10));
-            ompl::RNG::setSeed(seed);
-        }
         const Campaign campaign = loadCampaign(campaignFile);
         std::size_t start = 0;
         while (!only.empty() && start <= only.size())
@@ -51,8 +86,31 @@ namespace ompl_semantic::cli
                 break;
             start = comma + 1;
         }
+        if (!shard.empty())
+            std::sscanf(shard.c_str(), "%u/%u", &options.shardIndex, &options.shardCount);
         options.progress = !quiet;
-        std::cout << runCampaign(campaign, options);
+        installSignalHandlers();
+        const CampaignOutcome outcome = runCampaign(campaign, options);
+        std::cout << outcome.summary;
+        if (outcome.interrupted)
+        {
+            const char *name = caughtSignal == SIGTERM ? "SIGTERM" : caughtSignal == SIGINT ? "SIGINT" : "a stop request";
+            std::cerr << "bench: interrupted by " << name << "; " << outcome.ran << " runs finished in this call and "
+                      << outcome.skipped + outcome.ran << " of the " << outcome.selected << " selected are kept in "
+                      << options.out << ". `ompl-semantic bench " << campaignFile << " --out " << options.out
+                      << " --resume` (with the same --runs, --time, --only and --shard) completes the campaign.\n";
+            return 128 + (caughtSignal ? caughtSignal : SIGINT);
+        }
+        if (outcome.skipped)
+            std::cerr << "bench: " << outcome.skipped << " runs were already finished in " << options.out << "; ran "
+                      << outcome.ran << ".\n";
+        return 0;
+    }
+
+    int runMerge()
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        std::cout << mergeCampaigns(mergeDirs, mergeOut);
         return 0;
     }
 }  // namespace ompl_semantic::cli

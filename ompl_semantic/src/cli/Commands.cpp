@@ -20,6 +20,8 @@ namespace ompl_semantic::cli
             return runQuery();
         if (app.got_subcommand("bench"))
             return runBench();
+        if (app.got_subcommand("merge"))
+            return runMerge();
         return 2;
     }
 }  // namespace ompl_semantic::cli

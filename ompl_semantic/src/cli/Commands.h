@@ -17,4 +17,5 @@ namespace ompl_semantic::cli
     int runQuery();
     void addBenchCommand(CLI::App &app);
     int runBench();
+    int runMerge();
 }  // namespace ompl_semantic::cli

@@ -9,15 +9,27 @@
 #include <iomanip>
 #include <sstream>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <optional>
+
+#include <nlohmann/json.hpp>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
 
 #include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/planners/StockPlanner.h"
+#include "ompl_semantic/planners/StopRequest.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 
 namespace ompl_semantic
@@ -120,35 +132,79 @@ namespace ompl_semantic
             return logged.rfind(prefix, 0) == 0 ? logged.substr(prefix.size()) : logged;
         }
 
-        /** Plots of samples and time per planner, one panel per action, log scale (Figs. 11, 17, 18). */
+        /** Plots of samples and time per planner, one panel per action, log scale (Figs. 11, 17, 18), and, when the
+            actions differ in clearance, median time and success rate against clearance. Each PNG is written under
+            a temporary name, then renamed. */
         const char *kPlotScript = R"PY(
-import sqlite3, sys
+import json, os, sqlite3, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 db, out = sys.argv[1], sys.argv[2]
 con = sqlite3.connect(db)
 exps = con.execute("select id, name, timelimit from experiments order by id").fetchall()
+
+def save(fig, name):
+    fig.tight_layout()
+    tmp = os.path.join(out, name + ".tmp.png")
+    fig.savefig(tmp)
+    os.replace(tmp, os.path.join(out, name + ".png"))
+    plt.close(fig)
+
+def runs_of(eid, column, limit):
+    rows = con.execute("select p.name, r.%s, r.solved from runs r join plannerConfigs p on p.id = r.plannerid "
+                       "where r.experimentid = ? order by p.id, r.id" % column, (eid,)).fetchall()
+    names, data = [], {}
+    for n, v, s in rows:
+        n = n.replace("geometric_", "")
+        if n not in data:
+            names.append(n)
+            data[n] = []
+        if column == "time" and not s:
+            v = limit
+        if v is not None:
+            data[n].append(max(float(v), 1e-4))
+    return names, data
+
 for column, label in (("time", "time (s)"), ("samples", "samples drawn")):
     fig, axes = plt.subplots(1, len(exps), figsize=(4.5 * len(exps), 4.2), squeeze=False)
     for ax, (eid, name, limit) in zip(axes[0], exps):
-        rows = con.execute("select p.name, r.%s, r.solved from runs r join plannerConfigs p on p.id = r.plannerid "
-                           "where r.experimentid = ? order by p.id" % column, (eid,)).fetchall()
-        names = []
-        for n, _, _ in rows:
-            if n not in names:
-                names.append(n)
-        data = []
-        for n in names:
-            vals = [(v if (column != "time" or s) else limit) for m, v, s in rows if m == n and v is not None]
-            data.append([max(v, 1e-4) for v in vals] or [float("nan")])
-        ax.boxplot(data, labels=[n.replace("geometric_", "") for n in names])
+        names, data = runs_of(eid, column, limit)
+        ax.boxplot([data[n] or [float("nan")] for n in names], labels=names)
         ax.set_yscale("log")
         ax.set_title(name)
         ax.set_ylabel(label + (" (unsolved at the limit)" if column == "time" else ""))
         ax.tick_params(axis="x", rotation=60)
-    fig.tight_layout()
-    fig.savefig("%s/%s.png" % (out, column))
+    save(fig, column)
+
+clearance = json.load(open(os.path.join(out, "clearance.json")))
+points = [(clearance[name], eid, limit) for eid, name, limit in exps if name in clearance]
+if len(set(c for c, _, _ in points)) >= 2:
+    points.sort()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2))
+    series = {}
+    for c, eid, limit in points:
+        names, data = runs_of(eid, "time", limit)
+        solved = dict(con.execute("select p.name, avg(r.solved) from runs r join plannerConfigs p on p.id = r.plannerid "
+                                  "where r.experimentid = ? group by p.name", (eid,)).fetchall())
+        for n in names:
+            t = sorted(data[n])
+            med = t[len(t) // 2] if len(t) % 2 else 0.5 * (t[len(t) // 2 - 1] + t[len(t) // 2])
+            series.setdefault(n, []).append((c, med, 100.0 * solved.get("geometric_" + n, solved.get(n, 0.0))))
+    for n, pts in series.items():
+        left.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=n)
+        right.plot([p[0] for p in pts], [p[2] for p in pts], marker="o", label=n)
+    left.set_yscale("log")
+    left.set_xlabel("radial clearance (% of the object's width)")
+    left.set_ylabel("median time (s), unsolved at the limit")
+    right.set_xlabel("radial clearance (% of the object's width)")
+    right.set_ylabel("solved runs (%)")
+    right.set_ylim(-5, 105)
+    for ax in (left, right):
+        ax.invert_xaxis()
+        ax.grid(True, alpha=0.3)
+    right.legend(fontsize=8)
+    save(fig, "clearance")
 )PY";
 
         double number(const ompl::tools::Benchmark::RunProperties &run, const std::string &key)
@@ -247,157 +303,681 @@ for column, label in (("time", "time (s)"), ("samples", "samples drawn")):
         return c;
     }
 
-    std::string runCampaign(const Campaign &campaign, const BenchOptions &options)
+
+    namespace
     {
         namespace fs = std::filesystem;
-        fs::create_directories(options.out);
+        using json = nlohmann::json;
+
+        std::string readText(const fs::path &file)
+        {
+            std::ifstream in(file, std::ios::binary);
+            if (!in)
+                throw InputError({file.string()}, "cannot read the file");
+            std::ostringstream s;
+            s << in.rdbuf();
+            return s.str();
+        }
+
+        json readJson(const fs::path &file)
+        {
+            try
+            {
+                return json::parse(readText(file));
+            }
+            catch (const json::exception &e)
+            {
+                throw InputError({file.string()}, std::string("not a valid campaign record: ") + e.what());
+            }
+        }
+
+        /** Writes \a text to a temporary file beside \a file, flushes it to disk, then renames it over \a file, so
+            that a crash leaves either the old file or the new one, never half of one. */
+        void writeAtomically(const fs::path &file, const std::string &text)
+        {
+            const fs::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
+            const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            if (fd < 0)
+                throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+            std::size_t done = 0;
+            while (done < text.size())
+            {
+                const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+                if (n < 0 && errno == EINTR)
+                    continue;
+                if (n <= 0)
+                {
+                    const int err = errno;
+                    ::close(fd);
+                    throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(err));
+                }
+                done += static_cast<std::size_t>(n);
+            }
+            ::fsync(fd);
+            ::close(fd);
+            fs::rename(tmp, file);
+        }
+
+        /** The parts of a campaign that decide its runs; two directories may be resumed or merged only if equal. */
+        json fingerprint(const Campaign &c, unsigned runs, double time)
+        {
+            json j;
+            j["format"] = "ompl_semantic campaign 1";
+            j["campaign_file"] = fs::absolute(c.experiment.file).lexically_normal().string();
+            j["scene"] = fs::absolute(c.experiment.scenePath).lexically_normal().string();
+            j["knowledge"] = json::array();
+            for (const auto &k : c.experiment.knowledge)
+                j["knowledge"].push_back(fs::absolute(k).lexically_normal().string());
+            j["runs"] = runs;
+            j["time"] = time;
+            j["memory"] = c.memory;
+            j["seed"] = c.seed;
+            j["actions"] = json::array();
+            for (const auto &a : c.experiment.actions)
+                j["actions"].push_back({{"id", a.id}, {"identity", a.identity}, {"object", a.object}, {"reference", a.reference}});
+            j["planners"] = json::array();
+            for (const auto &p : c.planners)
+                j["planners"].push_back({{"name", p.name},
+                                         {"strategy", p.strategy},
+                                         {"planner", p.planner},
+                                         {"valid_state_sampler", p.validStateSampler},
+                                         {"params", p.params}});
+            return j;
+        }
+
+        /** The keys in which two fingerprints differ (paths may differ between machines of one campaign). */
+        std::string differences(const json &a, const json &b)
+        {
+            std::string diff;
+            for (const char *key : {"format", "runs", "time", "memory", "seed", "actions", "planners"})
+                if (!a.contains(key) || !b.contains(key) || a[key] != b[key])
+                {
+                    std::string what = key;
+                    if ((key == std::string("runs") || key == std::string("time")) && a.contains(key) && b.contains(key))
+                        what += " (" + a[key].dump() + " there, " + b[key].dump() + " here)";
+                    diff += (diff.empty() ? "" : ", ") + what;
+                }
+            return diff;
+        }
+
+        fs::path recordPath(const fs::path &dir, const std::string &action, const std::string &planner, unsigned run)
+        {
+            return dir / "runs" / action / planner / (std::to_string(run) + ".json");
+        }
+
+        std::size_t countRecords(const fs::path &dir)
+        {
+            std::size_t n = 0;
+            if (fs::is_directory(dir / "runs"))
+                for (const auto &e : fs::recursive_directory_iterator(dir / "runs"))
+                    n += e.is_regular_file() && e.path().extension() == ".json" ? 1 : 0;
+            return n;
+        }
+
+        /** Seeds ompl::RNG's seed generator again, so that every RNG made from here on (the planner's, its
+            samplers') follows \a seed. OMPL reports this as an error once an RNG exists; here it is the point. */
+        void reseed(std::uint32_t seed)
+        {
+            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(seed);
+            ompl::msg::setLogLevel(level);
+        }
+
+        /** Benchmark with its experiment data writable, so that a .log can be written from runs recorded by
+            several processes, in OMPL's own format. */
+        class CampaignLog : public ompl::tools::Benchmark
+        {
+        public:
+            CampaignLog(og::SimpleSetup &setup, const std::string &name) : ompl::tools::Benchmark(setup, name)
+            {
+            }
+            CompleteExperiment &experiment()
+            {
+                return exp_;
+            }
+        };
+
+        std::shared_ptr<og::PathGeometric> parsePath(const ob::SpaceInformationPtr &si, const std::string &text)
+        {
+            auto path = std::make_shared<og::PathGeometric>(si);
+            std::istringstream in(text);
+            std::string line;
+            const unsigned dim = si->getStateSpace()->getDimension() + 1;  // SE(3): x y z and a quaternion
+            while (std::getline(in, line))
+            {
+                std::istringstream l(line);
+                std::vector<double> v;
+                double x;
+                while (l >> x)
+                    v.push_back(x);
+                if (v.empty())
+                    continue;
+                if (v.size() != dim)
+                    return nullptr;
+                ob::ScopedState<> s(si);
+                si->getStateSpace()->copyFromReals(s.get(), v);
+                si->getStateSpace()->enforceBounds(s.get());  // normalises the quaternion the text rounded
+                path->append(s.get());
+            }
+            return path->getStateCount() ? path : nullptr;
+        }
+
+        /** Quoted for a POSIX shell. */
+        std::string quoted(const std::string &s)
+        {
+            std::string q = "'";
+            for (char c : s)
+                q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+            return q + "'";
+        }
+    }  // namespace
+
+    std::uint32_t runSeed(std::uint32_t baseSeed, const std::string &action, const std::string &planner, unsigned run)
+    {
+        // FNV-1a over the key, then a splitmix64 finaliser: the same on every machine and standard library.
+        std::uint64_t h = 1469598103934665603ull;
+        auto mix = [&h](const std::string &s) {
+            for (unsigned char c : s)
+                h = (h ^ c) * 1099511628211ull;
+            h = (h ^ 0xffu) * 1099511628211ull;  // separator, so ("ab","c") differs from ("a","bc")
+        };
+        mix(std::to_string(baseSeed));
+        mix(action);
+        mix(planner);
+        mix(std::to_string(run));
+        h += 0x9e3779b97f4a7c15ull;
+        h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+        h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+        h ^= h >> 31;
+        return static_cast<std::uint32_t>(h % 2147483646u) + 1u;  // in [1, 2^31 - 1]: OMPL ignores seed 0
+    }
+
+    CampaignOutcome runCampaign(const Campaign &campaign, const BenchOptions &options)
+    {
         const Experiment &exp = campaign.experiment;
         const unsigned runs = options.runs > 0 ? static_cast<unsigned>(options.runs) : campaign.runs;
         const double time = options.time > 0 ? options.time : campaign.time;
-        std::vector<CampaignPlanner> planners;
-        for (const auto &p : campaign.planners)
-            if (options.only.empty() || std::find(options.only.begin(), options.only.end(), p.name) != options.only.end())
-                planners.push_back(p);
-        if (planners.empty())
-            throw InputError({exp.file}, "--only selects none of the campaign's planners");
+        for (const auto &name : options.only)
+            if (std::none_of(campaign.planners.begin(), campaign.planners.end(),
+                             [&](const CampaignPlanner &p) { return p.name == name; }))
+            {
+                std::string known;
+                for (const auto &p : campaign.planners)
+                    known += (known.empty() ? "" : ", ") + p.name;
+                throw InputError({exp.file}, "--only names '" + name + "', which is not a planner of the campaign (" + known + ")");
+            }
+        if (options.shardCount == 0 || options.shardIndex == 0 || options.shardIndex > options.shardCount)
+            throw InputError({exp.file}, "--shard I/N needs 1 <= I <= N");
 
-        std::shared_ptr<const Environment> env = Environment::load(exp.scenePath);
-        const datalog::KnowledgeBase kb = buildKnowledge(*env, exp.actions, exp.knowledge);
-        std::ostringstream summary;
-        summary << "# Campaign " << fs::path(exp.file).filename().string() << "\n\n"
-                << "Scene `" << exp.scenePath << "`, " << runs << " runs per planner, time limit " << time
-                << " s, base seed " << campaign.seed << ". Times of unsolved runs are counted at the limit.\n";
-        std::vector<std::string> logs;
-        const auto t0 = std::chrono::steady_clock::now();
-        const std::size_t total = exp.actions.size() * planners.size() * runs;
-        std::size_t done = 0;
-
-        for (const auto &action : exp.actions)
+        const fs::path out(options.out);
+        fs::create_directories(out / "runs");
+        const fs::path meta = out / "campaign.json";
+        const json fp = fingerprint(campaign, runs, time);
+        const std::size_t existing = countRecords(out);
+        if (fs::exists(meta))
         {
+            const std::string diff = differences(readJson(meta), fp);
+            if (!diff.empty())
+                throw InputError({meta.string()}, "holds runs of another campaign (it differs in " + diff +
+                                                      "); choose another --out, or run it with the same options");
+        }
+        if (existing > 0 && !options.resume)
+            throw InputError({out.string()}, "already holds " + std::to_string(existing) +
+                                                 " finished runs; pass --resume to complete that campaign, or choose another --out");
+        writeAtomically(meta, fp.dump(2) + "\n");
+
+        // The units of work: (action, planner, run), numbered in campaign order; a shard takes every N-th.
+        struct Unit
+        {
+            std::size_t action, planner;
+            unsigned run;
+        };
+        std::vector<Unit> todo;
+        CampaignOutcome outcome;
+        for (std::size_t a = 0; a < exp.actions.size(); ++a)
+            for (std::size_t p = 0; p < campaign.planners.size(); ++p)
+                for (unsigned r = 0; r < runs; ++r)
+                {
+                    const std::size_t index = (a * campaign.planners.size() + p) * runs + r;
+                    if (index % options.shardCount != options.shardIndex - 1)
+                        continue;
+                    if (!options.only.empty() &&
+                        std::find(options.only.begin(), options.only.end(), campaign.planners[p].name) == options.only.end())
+                        continue;
+                    ++outcome.selected;
+                    if (fs::exists(recordPath(out, exp.actions[a].id, campaign.planners[p].name, r)))
+                        ++outcome.skipped;
+                    else
+                        todo.push_back({a, p, r});
+                }
+
+        std::shared_ptr<const Environment> env;
+        std::optional<datalog::KnowledgeBase> kb;
+        if (!todo.empty())
+        {
+            env = Environment::load(exp.scenePath);
+            kb.emplace(buildKnowledge(*env, exp.actions, exp.knowledge));
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        std::size_t next = 0;
+        while (next < todo.size() && !outcome.interrupted)
+        {
+            const ActionSpec &action = exp.actions[todo[next].action];
             auto si = makeSpaceInformation(*env, action.object);
-            QueryConstructor ppqc(*env, kb);
-            PathPlanningQueryPtr query = ppqc.construct(action, si, campaign.seed);
-            // An explicit objective whose first solution satisfies it: BIT* would otherwise install one with
-            // threshold 0 on the shared problem and make every later planner run to the limit.
-            auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-            objective->setCostThreshold(objective->infiniteCost());
-            query->setOptimizationObjective(objective);
+            QueryConstructor ppqc(*env, *kb);
 
             // The oracle: validating the known-good path (straight approach to the aligned pose above the
-            // opening, then the straight insertion) at the planning resolution.
-            const InsertionRegion &r = query->region;
-            const auto targets = r.orientation.targetRotations();
-            ob::ScopedState<> above(si), inside(si);
-            poseToState(r.pose(-std::max(2.0 * query->clearance, 1e-3), targets.front()), above.get());
-            poseToState(r.pose(r.maxDepth, targets.front()), inside.get());
-            const auto to = std::chrono::steady_clock::now();
-            const bool approachValid = si->checkMotion(query->getStartState(0), above.get());
-            const bool insertionValid = si->isValid(above.get()) && si->checkMotion(above.get(), inside.get());
-            const double oracle = std::chrono::duration<double>(std::chrono::steady_clock::now() - to).count();
+            // opening, then the straight insertion) at the planning resolution; the median of five.
+            {
+                PathPlanningQueryPtr query = ppqc.construct(action, si, campaign.seed);
+                const InsertionRegion &r = query->region;
+                const auto targets = r.orientation.targetRotations();
+                ob::ScopedState<> above(si), inside(si);
+                poseToState(r.pose(-std::max(2.0 * query->clearance, 1e-3), targets.front()), above.get());
+                poseToState(r.pose(r.maxDepth, targets.front()), inside.get());
+                std::vector<double> times;
+                bool approachValid = false, insertionValid = false;
+                for (int k = 0; k < 5; ++k)
+                {
+                    const auto to = std::chrono::steady_clock::now();
+                    approachValid = si->checkMotion(query->getStartState(0), above.get());
+                    insertionValid = si->isValid(above.get()) && si->checkMotion(above.get(), inside.get());
+                    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - to).count());
+                }
+                const Clearance *c = env->clearance(action.object, query->goalPlace);
+                json o = {{"action", action.id},
+                          {"seconds", median(times)},
+                          {"approach_valid", approachValid},
+                          {"insertion_valid", insertionValid},
+                          {"goal_place", query->goalPlace},
+                          {"clearance", query->clearance},
+                          {"clearance_percent", c ? 100.0 * c->relative() : std::nan("")}};
+                fs::create_directories(out / "oracle");
+                writeAtomically(out / "oracle" / (action.id + ".json"), o.dump(2) + "\n");
+            }
 
-            QuerySetup setup(si, query);
-            ompl::tools::Benchmark bench(setup, action.id);
-            for (const auto &p : planners)
+            for (; next < todo.size() && exp.actions[todo[next].action].id == action.id; ++next)
+            {
+                if (stopRequested())
+                {
+                    outcome.interrupted = true;
+                    break;
+                }
+                const Unit &u = todo[next];
+                const CampaignPlanner &p = campaign.planners[u.planner];
+                const std::uint32_t seed = runSeed(campaign.seed, action.id, p.name, u.run);
+                reseed(seed);
+                PathPlanningQueryPtr query = ppqc.construct(action, si, seed);
+                // An explicit objective whose first solution satisfies it: BIT* would otherwise install one with
+                // threshold 0 on the shared problem and make every later planner run to the limit.
+                auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+                objective->setCostThreshold(objective->infiniteCost());
+                query->setOptimizationObjective(objective);
+                QuerySetup setup(si, query);
+                ompl::tools::Benchmark bench(setup, action.id);
                 bench.addPlanner(makePlanner(p, si, env));
-            std::map<std::string, std::shared_ptr<og::PathGeometric>> firstPath;
-            bench.setPostRunEvent([&](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &) {
-                ++done;
+                ompl::tools::Benchmark::Request req(time, campaign.memory, 1);
+                req.displayProgress = false;
+                req.saveConsoleOutput = false;
+                req.simplify = false;
+                const auto w0 = std::chrono::steady_clock::now();
+                bench.benchmark(req);
+                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+                if (stopRequested())
+                {
+                    // The run was cut short: keeping it would record a failure that did not happen.
+                    outcome.interrupted = true;
+                    break;
+                }
+                const auto &data = bench.getRecordedExperimentData();
+                auto properties = data.planners.at(0).runs.at(0);
+                properties["seed INTEGER"] = std::to_string(seed);
+                properties["run INTEGER"] = std::to_string(u.run);
+                json rec = {{"action", action.id},
+                            {"planner", p.name},
+                            {"logged_name", data.planners.at(0).name},
+                            {"run", u.run},
+                            {"seed", seed},
+                            {"time_limit", time},
+                            {"wall", wall},
+                            {"properties", properties},
+                            {"common", data.planners.at(0).common},
+                            {"host", data.host},
+                            {"cpu", data.cpuInfo},
+                            {"setup", data.setupInfo}};
+                if (query->hasExactSolution())
+                {
+                    std::ostringstream path;
+                    path << std::setprecision(17);
+                    query->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
+                    rec["path"] = path.str();
+                }
+                const fs::path file = recordPath(out, action.id, p.name, u.run);
+                fs::create_directories(file.parent_path());
+                writeAtomically(file, rec.dump() + "\n");
+                ++outcome.ran;
                 const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 if (options.progress)
-                    std::fprintf(stderr, "\r[bench] run %zu of %zu  %s / %s  elapsed %.0f s  remaining ~%.0f s   ", done,
-                                 total, action.id.c_str(), planner->getName().c_str(), elapsed,
-                                 elapsed / done * (total - done));
-                if (!firstPath.count(planner->getName()) && query->hasExactSolution())
-                    firstPath[planner->getName()] =
-                        std::make_shared<og::PathGeometric>(*query->getSolutionPath()->as<og::PathGeometric>());
-            });
-            ompl::tools::Benchmark::Request req(time, campaign.memory, runs);
-            req.displayProgress = false;
-            req.saveConsoleOutput = false;
-            req.simplify = false;
-            bench.benchmark(req);
-            const std::string log = (fs::path(options.out) / (action.id + ".log")).string();
-            bench.saveResultsToFile(log.c_str());
-            logs.push_back(log);
+                    std::fprintf(stderr, "\r[bench] run %zu of %zu  %s / %s  elapsed %.0f s  remaining ~%.0f s   ",
+                                 outcome.skipped + outcome.ran, outcome.selected, action.id.c_str(), p.name.c_str(), elapsed,
+                                 elapsed / outcome.ran * (todo.size() - outcome.ran));
+            }
+        }
+        if (options.progress && outcome.ran)
+            std::fprintf(stderr, "\n");
+        outcome.summary = writeCampaignReport(options.out);
+        return outcome;
+    }
 
-            // Summary table.
-            const auto &data = bench.getRecordedExperimentData();
-            double gMedian = std::nan("");
-            for (const auto &p : data.planners)
-                if (plannerName(p.name) == "G")
-                {
-                    std::vector<double> t;
-                    for (const auto &run : p.runs)
-                        t.push_back(number(run, "solved BOOLEAN") > 0 ? number(run, "time REAL") : time);
-                    gMedian = median(t);
-                }
-            summary << "\n## " << action.id << ": " << action.identity << " " << action.object << " into "
-                    << action.reference << " (goal place " << query->goalPlace << ")\n\n"
-                    << "Oracle (straight approach " << (approachValid ? "valid" : "in collision")
-                    << ", straight insertion " << (insertionValid ? "valid" : "in collision")
-                    << ") validated in " << fixed(oracle * 1e3, 2) << " ms.\n\n"
-                    << "| planner | solved | median time (s) | quartiles (s) | x oracle | speed-up over G | median samples | median collision checks | median path length |\n"
-                    << "|---|---|---|---|---|---|---|---|---|\n";
-            for (const auto &p : data.planners)
+    std::string mergeCampaigns(const std::vector<std::string> &dirs, const std::string &outDir)
+    {
+        const fs::path out(outDir);
+        json fp;
+        for (const auto &d : dirs)
+        {
+            const fs::path meta = fs::path(d) / "campaign.json";
+            if (!fs::exists(meta))
+                throw InputError({d}, "not a campaign directory (no campaign.json): give the --out directories of `bench`");
+            const json j = readJson(meta);
+            if (fp.is_null())
+                fp = j;
+            else if (const std::string diff = differences(fp, j); !diff.empty())
+                throw InputError({meta.string()}, "belongs to another campaign than " + (fs::path(dirs.front()) / "campaign.json").string() +
+                                                      " (they differ in " + diff + ")");
+        }
+        if (fs::exists(out / "campaign.json"))
+            if (const std::string diff = differences(readJson(out / "campaign.json"), fp); !diff.empty())
+                throw InputError({(out / "campaign.json").string()}, "belongs to another campaign (it differs in " + diff + ")");
+        fs::create_directories(out / "runs");
+        fs::create_directories(out / "oracle");
+        writeAtomically(out / "campaign.json", fp.dump(2) + "\n");
+        for (const auto &d : dirs)
+        {
+            const fs::path dir(d);
+            if (fs::equivalent(dir, out))
+                continue;
+            if (fs::is_directory(dir / "oracle"))
+                for (const auto &e : fs::directory_iterator(dir / "oracle"))
+                    if (e.path().extension() == ".json" && !fs::exists(out / "oracle" / e.path().filename()))
+                        writeAtomically(out / "oracle" / e.path().filename(), readText(e.path()));
+            if (!fs::is_directory(dir / "runs"))
+                continue;
+            for (const auto &e : fs::recursive_directory_iterator(dir / "runs"))
             {
-                std::vector<double> t, samples, checks, length;
-                int solved = 0;
-                for (const auto &run : p.runs)
+                if (!e.is_regular_file() || e.path().extension() != ".json")
+                    continue;
+                const fs::path target = out / fs::relative(e.path(), dir);
+                const std::string text = readText(e.path());
+                if (fs::exists(target))
                 {
+                    const json a = readJson(target), b = json::parse(text);
+                    if (a.value("seed", 0u) != b.value("seed", 0u))
+                        throw InputError({e.path().string()}, "disagrees with " + target.string() + " on the seed of the run");
+                    continue;  // the same run, done twice (a shard rerun): keep the first
+                }
+                fs::create_directories(target.parent_path());
+                writeAtomically(target, text);
+            }
+        }
+        return writeCampaignReport(outDir);
+    }
+
+    std::string writeCampaignReport(const std::string &dirName)
+    {
+        const fs::path dir(dirName);
+        const fs::path meta = dir / "campaign.json";
+        if (!fs::exists(meta))
+            throw InputError({dirName}, "not a campaign directory (no campaign.json)");
+        const json fp = readJson(meta);
+        const unsigned runs = fp.at("runs").get<unsigned>();
+        const double time = fp.at("time").get<double>();
+        const json &actions = fp.at("actions");
+        const json &planners = fp.at("planners");
+
+        std::ostringstream body;
+        std::size_t present = 0;
+        std::vector<std::string> logs, missing;
+        json clearance = json::object();
+        std::shared_ptr<const Environment> env;  // loaded for the trajectories only
+        og::SimpleSetup logSetup(std::make_shared<ob::SE3StateSpace>());
+
+        for (const auto &action : actions)
+        {
+            const std::string id = action.at("id");
+            json oracle;
+            if (fs::exists(dir / "oracle" / (id + ".json")))
+                oracle = readJson(dir / "oracle" / (id + ".json"));
+
+            // The recorded runs of each planner, in campaign order.
+            struct PlannerRuns
+            {
+                std::string name, logged;
+                bool stock = false;
+                std::vector<json> runs;
+            };
+            std::vector<PlannerRuns> rows;
+            for (const auto &p : planners)
+            {
+                PlannerRuns pr{p.at("name"), "", p.at("strategy").get<std::string>().empty(), {}};
+                for (unsigned r = 0; r < runs; ++r)
+                {
+                    const fs::path file = recordPath(dir, id, pr.name, r);
+                    if (fs::exists(file))
+                        pr.runs.push_back(readJson(file));
+                }
+                present += pr.runs.size();
+                if (pr.runs.size() < runs)
+                    missing.push_back(id + "/" + pr.name + " (" + std::to_string(runs - pr.runs.size()) + " of " +
+                                      std::to_string(runs) + ")");
+                if (!pr.runs.empty())
+                {
+                    pr.logged = pr.runs.front().at("logged_name");
+                    rows.push_back(std::move(pr));
+                }
+            }
+            body << "\n## " << id << ": " << action.at("identity").get<std::string>() << " "
+                 << action.at("object").get<std::string>() << " into " << action.at("reference").get<std::string>();
+            if (rows.empty())
+            {
+                body << "\n\nNo finished runs.\n";
+                continue;
+            }
+            const double oracleTime = oracle.is_null() ? std::nan("") : oracle.at("seconds").get<double>();
+            if (!oracle.is_null())
+            {
+                const double pct = oracle.at("clearance_percent").is_number() ? oracle.at("clearance_percent").get<double>() : std::nan("");
+                if (!std::isnan(pct))
+                    clearance[id] = pct;
+                body << " (goal place " << oracle.at("goal_place").get<std::string>() << ", radial clearance "
+                     << fixed(oracle.at("clearance").get<double>() * 1e3, 3) << " mm = " << fixed(pct, 2) << " %)\n\n"
+                     << "Oracle (straight approach " << (oracle.at("approach_valid").get<bool>() ? "valid" : "in collision")
+                     << ", straight insertion " << (oracle.at("insertion_valid").get<bool>() ? "valid" : "in collision")
+                     << ") validated in " << fixed(oracleTime * 1e3, 2) << " ms (median of 5).\n\n";
+            }
+            else
+                body << "\n\n(no oracle measurement in this directory)\n\n";
+
+            // The .log, in OMPL's format, from the recorded runs.
+            CampaignLog log(logSetup, id);
+            auto &e = log.experiment();
+            e.name = id;
+            e.maxTime = time;
+            e.maxMem = fp.at("memory").get<double>();
+            e.runCount = runs;
+            e.seed = fp.at("seed").get<std::uint32_t>();
+            e.startTime = ompl::time::now();
+            e.totalDuration = 0.0;
+            const json &first = rows.front().runs.front();
+            e.host = first.value("host", "");
+            e.cpuInfo = first.value("cpu", "");
+            e.setupInfo = first.value("setup", "");
+
+            struct Stats
+            {
+                std::string name;
+                bool stock = false;
+                int solved = 0, n = 0;
+                double median = 0, q1 = 0, q3 = 0, samples = 0, checks = 0, length = 0, overshoot = std::nan("");
+                std::string path;
+            };
+            std::vector<Stats> stats;
+            for (const auto &pr : rows)
+            {
+                ompl::tools::Benchmark::PlannerExperiment pe;
+                pe.name = pr.logged;
+                pe.common = pr.runs.front().at("common").get<ompl::tools::Benchmark::RunProperties>();
+                Stats s;
+                s.name = pr.name;
+                s.stock = pr.stock;
+                std::vector<double> t, samples, checks, length;
+                for (const auto &rec : pr.runs)
+                {
+                    const auto run = rec.at("properties").get<ompl::tools::Benchmark::RunProperties>();
+                    pe.runs.push_back(run);
+                    e.totalDuration += rec.value("wall", 0.0);
                     const bool ok = number(run, "solved BOOLEAN") > 0 && number(run, "approximate solution BOOLEAN") <= 0;
-                    solved += ok ? 1 : 0;
+                    s.solved += ok ? 1 : 0;
+                    ++s.n;
                     t.push_back(ok ? number(run, "time REAL") : time);
+                    if (!ok)
+                    {
+                        const double over = number(run, "time REAL") - time;
+                        s.overshoot = std::isnan(s.overshoot) ? over : std::max(s.overshoot, over);
+                    }
                     if (!std::isnan(number(run, "samples INTEGER")))
                         samples.push_back(number(run, "samples INTEGER"));
                     if (!std::isnan(number(run, "collision checks INTEGER")))
                         checks.push_back(number(run, "collision checks INTEGER"));
                     if (ok)
                         length.push_back(number(run, "solution length REAL"));
+                    if (ok && s.path.empty() && rec.contains("path"))
+                        s.path = rec.at("path").get<std::string>();
                 }
-                const double m = median(t);
-                summary << "| " << plannerName(p.name) << " | " << solved << "/" << p.runs.size() << " | " << fixed(m, 3) << " | "
-                        << fixed(quantile(t, 0.25), 3) << " - " << fixed(quantile(t, 0.75), 3) << " | "
-                        << fixed(m / std::max(oracle, 1e-9), 1) << " | " << fixed(gMedian / m, 1) << " | "
-                        << fixed(median(samples), 0) << " | " << fixed(median(checks), 0) << " | "
-                        << fixed(median(length), 3) << " |\n";
+                s.median = median(t);
+                s.q1 = quantile(t, 0.25);
+                s.q3 = quantile(t, 0.75);
+                s.samples = median(samples);
+                s.checks = median(checks);
+                s.length = median(length);
+                stats.push_back(s);
+                e.planners.push_back(std::move(pe));
             }
-            for (const auto &[name, path] : firstPath)
+            const fs::path logFile = dir / (id + ".log");
+            std::ostringstream logText;
+            log.saveResultsToStream(logText);
+            writeAtomically(logFile, logText.str());
+            logs.push_back(logFile.string());
+
+            // A reference median is a lower bound when at least half its runs were unsolved (counted at the limit).
+            auto censored = [](const Stats &s) { return 2 * (s.n - s.solved) >= s.n; };
+            auto ratio = [&](const Stats *ref, const Stats &s) -> std::string {
+                if (!ref)
+                    return "-";
+                return (censored(*ref) ? "≥" : "") + fixed(ref->median / s.median, 1);
+            };
+            const Stats *g = nullptr, *bestStock = nullptr;
+            for (const auto &s : stats)
             {
-                const std::string base = (fs::path(options.out) / (action.id + "_" + plannerName(name))).string();
-                std::ofstream out(base + ".path");
-                path->printAsMatrix(out);
-                writeTrajectory(*env, action.object, *path, base + "_trajectory.obj");
+                if (s.name == "G")
+                    g = &s;
+                if (s.stock && (!bestStock || s.median < bestStock->median))
+                    bestStock = &s;
+            }
+            if (bestStock)
+                body << "Best stock planner: " << bestStock->name << " (median " << fixed(bestStock->median, 3) << " s, "
+                     << bestStock->solved << "/" << bestStock->n << " solved" << (censored(*bestStock) ? "; a lower bound" : "")
+                     << ").\n\n";
+            body << "| planner | solved | median time (s) | quartiles (s) | x oracle | speed-up over G | speed-up over best stock "
+                    "| median samples | median collision checks | median path length | max overshoot of unsolved (ms) |\n"
+                 << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+            for (const auto &s : stats)
+                body << "| " << s.name << " | " << s.solved << "/" << s.n << " | " << fixed(s.median, 3) << " | "
+                     << fixed(s.q1, 3) << " - " << fixed(s.q3, 3) << " | " << fixed(s.median / oracleTime, 1) << " | "
+                     << ratio(g, s) << " | " << ratio(bestStock, s) << " | " << fixed(s.samples, 0) << " | "
+                     << fixed(s.checks, 0) << " | " << fixed(s.length, 3) << " | " << fixed(s.overshoot * 1e3, 1) << " |\n";
+
+            // For the first solved run of each planner: its path and the scene with the object drawn along it.
+            for (const auto &s : stats)
+            {
+                if (s.path.empty())
+                    continue;
+                const std::string base = id + "_" + s.name;
+                writeAtomically(dir / (base + ".path"), s.path);
+                try
+                {
+                    if (!env)
+                        env = Environment::load(fp.at("scene").get<std::string>());
+                    auto si = makeSpaceInformation(*env, action.at("object").get<std::string>());
+                    if (auto path = parsePath(si, s.path))
+                    {
+                        // assimp writes X.obj and X.mtl side by side; both go through a private directory.
+                        const fs::path tmp = dir / (".tmp" + std::to_string(::getpid()));
+                        fs::create_directories(tmp);
+                        writeTrajectory(*env, action.at("object").get<std::string>(), *path,
+                                        (tmp / (base + "_trajectory.obj")).string());
+                        if (fs::exists(tmp / (base + "_trajectory.mtl")))
+                            fs::rename(tmp / (base + "_trajectory.mtl"), dir / (base + "_trajectory.mtl"));
+                        fs::rename(tmp / (base + "_trajectory.obj"), dir / (base + "_trajectory.obj"));
+                        fs::remove_all(tmp);
+                    }
+                }
+                catch (const std::exception &ex)
+                {
+                    body << "\n(no trajectory for " << s.name << ": " << ex.what() << ")\n";
+                }
             }
         }
-        if (options.progress)
-            std::fprintf(stderr, "\n");
+
+        std::ostringstream summary;
+        const std::size_t expected = actions.size() * planners.size() * runs;
+        summary << "# Campaign " << fs::path(fp.at("campaign_file").get<std::string>()).filename().string() << "\n\n"
+                << "Scene `" << fp.at("scene").get<std::string>() << "`, " << runs << " runs per planner, time limit " << time
+                << " s, base seed " << fp.at("seed") << ". Times of unsolved runs are counted at the limit; a ratio marked ≥ "
+                << "is a lower bound (its reference solved at most half its runs). Every run's seed is in "
+                << "runs/ACTION/PLANNER/RUN.json and in the `seed` column of the database's runs table.\n";
+        if (present < expected)
+        {
+            summary << "\n**Incomplete: " << present << " of " << expected << " runs.** Missing:";
+            for (std::size_t i = 0; i < missing.size() && i < 12; ++i)
+                summary << (i ? "," : "") << " " << missing[i];
+            if (missing.size() > 12)
+                summary << " and " << missing.size() - 12 << " more";
+            summary << ". `bench --resume` with the same --out completes it; `merge` combines shards.\n";
+        }
+        summary << body.str();
 
         // The database, by OMPL's own script, so that Planner Arena opens it unchanged.
-        const std::string db = (fs::path(options.out) / "results.db").string();
-        fs::remove(db);
-        std::string cmd = "ompl_benchmark_statistics";
-        for (const auto &l : logs)
-            cmd += " '" + l + "'";
-        cmd += " -d '" + db + "' > '" + (fs::path(options.out) / "statistics.txt").string() + "' 2>&1";
-        if (std::system(cmd.c_str()) != 0)
-            summary << "\n(ompl_benchmark_statistics failed: see statistics.txt)\n";
-        else
+        if (!logs.empty())
         {
-            const std::string script = (fs::path(options.out) / "plot.py").string();
-            std::ofstream(script) << kPlotScript;
-            // Debian's interpreter, which python3-matplotlib belongs to, even when another python3 comes first.
-            const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-            const std::string plot = python + " '" + script + "' '" + db + "' '" + options.out + "' >> '" +
-                                     (fs::path(options.out) / "statistics.txt").string() + "' 2>&1";
-            if (std::system(plot.c_str()) != 0)
-                summary << "\n(plotting failed: see statistics.txt)\n";
+            writeAtomically(dir / "clearance.json", clearance.dump() + "\n");
+            const fs::path db = dir / "results.db", dbTmp = dir / ("results.db.tmp" + std::to_string(::getpid()));
+            const fs::path statistics = dir / "statistics.txt";
+            fs::remove(dbTmp);
+            std::string cmd = "ompl_benchmark_statistics";
+            for (const auto &l : logs)
+                cmd += " " + quoted(l);
+            cmd += " -d " + quoted(dbTmp.string()) + " > " + quoted(statistics.string()) + " 2>&1";
+            if (std::system(cmd.c_str()) != 0 || !fs::exists(dbTmp))
+                summary << "\n(ompl_benchmark_statistics failed: see statistics.txt)\n";
             else
-                summary << "\nPlots: time.png, samples.png. Database: results.db (Planner Arena opens it).\n";
+            {
+                fs::rename(dbTmp, db);
+                const fs::path script = dir / "plot.py";
+                writeAtomically(script, kPlotScript);
+                // Debian's interpreter, which python3-matplotlib belongs to, even when another python3 comes first.
+                const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+                const std::string plot = python + " " + quoted(script.string()) + " " + quoted(db.string()) + " " +
+                                         quoted(dir.string()) + " >> " + quoted(statistics.string()) + " 2>&1";
+                if (std::system(plot.c_str()) != 0)
+                    summary << "\n(plotting failed: see statistics.txt)\n";
+                else
+                    summary << "\nPlots: time.png, samples.png" << (fs::exists(dir / "clearance.png") ? ", clearance.png" : "")
+                            << ". Database: results.db (Planner Arena opens it).\n";
+            }
         }
         const std::string text = summary.str();
-        const std::string tmp = (fs::path(options.out) / "summary.md.tmp").string();
-        std::ofstream(tmp) << text;
-        fs::rename(tmp, fs::path(options.out) / "summary.md");
+        writeAtomically(dir / "summary.md", text);
         return text;
     }
 }  // namespace ompl_semantic

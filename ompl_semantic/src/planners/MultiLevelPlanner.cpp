@@ -1,4 +1,5 @@
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
+#include "ompl_semantic/planners/StopRequest.h"
 
 #include <chrono>
 #include <cmath>
@@ -151,7 +152,8 @@ namespace ompl_semantic
         ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
         try
         {
-            status = options_.topological ? solveSteps(ptc) : solveDirect(ptc);
+            const ob::PlannerTerminationCondition stop = withStopRequest(ptc);
+            status = options_.topological ? solveSteps(stop) : solveDirect(stop);
         }
         catch (...)
         {

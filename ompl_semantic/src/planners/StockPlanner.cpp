@@ -1,4 +1,5 @@
 #include "ompl_semantic/planners/StockPlanner.h"
+#include "ompl_semantic/planners/StopRequest.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/samplers/BridgeTestValidStateSampler.h>
@@ -64,7 +65,7 @@ namespace ompl_semantic
         try
         {
             inner_->clear();  // drops samplers allocated before ours were installed
-            status = inner_->solve(ptc);
+            status = inner_->solve(withStopRequest(ptc));
         }
         catch (...)
         {

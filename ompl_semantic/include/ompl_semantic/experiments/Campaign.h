@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -37,7 +38,7 @@ namespace ompl_semantic
         \throws InputError with file:line:col. */
     Campaign loadCampaign(const std::string &path);
 
-    /** \brief What `bench` writes into its output directory. */
+    /** \brief How `bench` runs a campaign. */
     struct BenchOptions
     {
         std::string out = "bench_out";
@@ -45,11 +46,40 @@ namespace ompl_semantic
         int runs = -1;                  ///< overrides the campaign's
         double time = -1.0;             ///< overrides the campaign's
         bool progress = true;
+        bool resume = false;     ///< complete the runs already in \a out, skipping the finished ones
+        unsigned shardIndex = 1;  ///< --shard I/N: run the units u with u mod N == I - 1 (1-based I)
+        unsigned shardCount = 1;
     };
 
-    /** \brief Runs every (action, planner) pair through ompl::tools::Benchmark (one experiment per action),
-        writes the OMPL .log files, the SQLite database made by ompl_benchmark_statistics, summary.md with the
-        oracle time of each action, PNG plots, and for one solved run per planner its path and an OBJ of the
-        scene with the object drawn along it. Returns the text of summary.md. */
-    std::string runCampaign(const Campaign &campaign, const BenchOptions &options);
+    /** \brief What runCampaign did. */
+    struct CampaignOutcome
+    {
+        std::size_t ran = 0;      ///< runs finished by this call
+        std::size_t skipped = 0;  ///< runs found finished on disk (--resume)
+        std::size_t selected = 0; ///< runs this call was asked for (after --only and --shard)
+        bool interrupted = false; ///< stopped by requestStop() (SIGINT, SIGTERM); the cut run is not kept
+        std::string summary;      ///< the text of summary.md
+    };
+
+    /** \brief The seed of one run: a function of the base seed, the action, the planner and the run index only,
+        so that a run gets the same seed whatever shard, order or resumption runs it. Never 0. */
+    std::uint32_t runSeed(std::uint32_t baseSeed, const std::string &action, const std::string &planner, unsigned run);
+
+    /** \brief Runs every selected (action, planner, run) through ompl::tools::Benchmark, one run at a time, each
+        with its own seed (ompl::RNG::setSeed before the planner and the goal are made), and writes each finished
+        run to DIR/runs/ACTION/PLANNER/RUN.json (write, then rename) before the next starts. Then writes the
+        report of every run in DIR (writeCampaignReport).
+        \throws InputError when DIR holds runs of another campaign, or runs without \a options.resume. */
+    CampaignOutcome runCampaign(const Campaign &campaign, const BenchOptions &options);
+
+    /** \brief From the runs in \a dir: the OMPL .log per action, results.db by ompl_benchmark_statistics,
+        summary.md (with the oracle, each planner's speed-up over G and over the best stock planner, and the
+        time-limit overshoot), time.png, samples.png, clearance.png, and for the first solved run of each planner
+        its path and an OBJ of the scene with the object drawn along it. Every file is written, then renamed.
+        Returns the text of summary.md. */
+    std::string writeCampaignReport(const std::string &dir);
+
+    /** \brief Combines the run directories of shards (or of separate sessions) of one campaign into \a out and
+        writes its report. \throws InputError if they belong to different campaigns or disagree on a run. */
+    std::string mergeCampaigns(const std::vector<std::string> &dirs, const std::string &out);
 }  // namespace ompl_semantic

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+namespace ompl_semantic
+{
+    /** \brief Asks every MultiLevelPlanner and StockPlanner of the process to stop: their termination conditions
+        become true at once. Async-signal-safe, so a SIGINT or SIGTERM handler may call it. */
+    void requestStop() noexcept;
+    /** \brief Whether requestStop() was called since the last clearStopRequest(). */
+    bool stopRequested() noexcept;
+    void clearStopRequest() noexcept;
+    /** \brief \a ptc, or a stop request. */
+    ompl::base::PlannerTerminationCondition withStopRequest(const ompl::base::PlannerTerminationCondition &ptc);
+}  // namespace ompl_semantic

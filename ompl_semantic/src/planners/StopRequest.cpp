@@ -1,0 +1,33 @@
+#include "ompl_semantic/planners/StopRequest.h"
+
+#include <atomic>
+
+namespace ompl_semantic
+{
+    namespace
+    {
+        std::atomic<bool> stopFlag{false};
+        static_assert(std::atomic<bool>::is_always_lock_free, "a signal handler may only touch lock-free atomics");
+    }  // namespace
+
+    void requestStop() noexcept
+    {
+        stopFlag.store(true, std::memory_order_relaxed);
+    }
+
+    bool stopRequested() noexcept
+    {
+        return stopFlag.load(std::memory_order_relaxed);
+    }
+
+    void clearStopRequest() noexcept
+    {
+        stopFlag.store(false, std::memory_order_relaxed);
+    }
+
+    ompl::base::PlannerTerminationCondition withStopRequest(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        return ompl::base::plannerOrTerminationCondition(
+            ptc, ompl::base::PlannerTerminationCondition([] { return stopRequested(); }));
+    }
+}  // namespace ompl_semantic
