@@ -54,7 +54,8 @@ namespace ompl_semantic
                 planner = ml;
             }
             else
-                planner = std::make_shared<StockPlanner>(si, p.name, allocatePlanner(p.planner, si), p.validStateSampler);
+                planner =
+                    std::make_shared<StockPlanner>(si, p.name, allocatePlanner(p.planner, si), p.validStateSampler);
             for (const auto &[key, value] : p.params)
             {
                 const FileLocation &at = p.paramLocations.at(key);
@@ -65,7 +66,8 @@ namespace ompl_semantic
                     std::string known;
                     for (const auto &n : names)
                         known += (known.empty() ? "" : ", ") + n;
-                    throw InputError(at, "planner '" + p.name + "': unknown parameter '" + key + "' (known: " + known + ")");
+                    throw InputError(at, "planner '" + p.name + "': unknown parameter '" + key + "' (known: " + known +
+                                             ")");
                 }
                 std::string range = planner->params()[key].getRangeSuggestion();
                 bool ok = false;
@@ -228,7 +230,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                 all.append(body->mesh.transformed(stateToPose(dense.getState(k))));
             saveMeshFile(all, file, "obj");
         }
-    }  // namespace
+    } // namespace
 
     Campaign loadCampaign(const std::string &path)
     {
@@ -268,7 +270,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                 }
             }
             if (p.strategy.empty() && p.planner.empty())
-                pr.fail(pr.node(), "a planner entry needs 'strategy' (G, GT, GTS, GO, GTO) or 'planner' (a stock OMPL planner)");
+                pr.fail(pr.node(),
+                        "a planner entry needs 'strategy' (G, GT, GTS, GO, GTO) or 'planner' (a stock OMPL planner)");
             p.name = pr.name("name", p.strategy.empty() ? p.planner : p.strategy);
             for (const auto &other : c.planners)
                 if (other.name == p.name)
@@ -302,7 +305,6 @@ if len(set(c for c, _, _ in points)) >= 2:
             makePlanner(p, si, env);
         return c;
     }
-
 
     namespace
     {
@@ -374,7 +376,8 @@ if len(set(c for c, _, _ in points)) >= 2:
             j["seed"] = c.seed;
             j["actions"] = json::array();
             for (const auto &a : c.experiment.actions)
-                j["actions"].push_back({{"id", a.id}, {"identity", a.identity}, {"object", a.object}, {"reference", a.reference}});
+                j["actions"].push_back(
+                    {{"id", a.id}, {"identity", a.identity}, {"object", a.object}, {"reference", a.reference}});
             j["planners"] = json::array();
             for (const auto &p : c.planners)
                 j["planners"].push_back({{"name", p.name},
@@ -393,7 +396,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                 if (!a.contains(key) || !b.contains(key) || a[key] != b[key])
                 {
                     std::string what = key;
-                    if ((key == std::string("runs") || key == std::string("time")) && a.contains(key) && b.contains(key))
+                    if ((key == std::string("runs") || key == std::string("time")) && a.contains(key) &&
+                        b.contains(key))
                         what += " (" + a[key].dump() + " there, " + b[key].dump() + " here)";
                     diff += (diff.empty() ? "" : ", ") + what;
                 }
@@ -429,13 +433,8 @@ if len(set(c for c, _, _ in points)) >= 2:
         class CampaignLog : public ompl::tools::Benchmark
         {
         public:
-            CampaignLog(og::SimpleSetup &setup, const std::string &name) : ompl::tools::Benchmark(setup, name)
-            {
-            }
-            CompleteExperiment &experiment()
-            {
-                return exp_;
-            }
+            CampaignLog(og::SimpleSetup &setup, const std::string &name) : ompl::tools::Benchmark(setup, name) {}
+            CompleteExperiment &experiment() { return exp_; }
         };
 
         std::shared_ptr<og::PathGeometric> parsePath(const ob::SpaceInformationPtr &si, const std::string &text)
@@ -443,7 +442,7 @@ if len(set(c for c, _, _ in points)) >= 2:
             auto path = std::make_shared<og::PathGeometric>(si);
             std::istringstream in(text);
             std::string line;
-            const unsigned dim = si->getStateSpace()->getDimension() + 1;  // SE(3): x y z and a quaternion
+            const unsigned dim = si->getStateSpace()->getDimension() + 1; // SE(3): x y z and a quaternion
             while (std::getline(in, line))
             {
                 std::istringstream l(line);
@@ -457,7 +456,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                     return nullptr;
                 ob::ScopedState<> s(si);
                 si->getStateSpace()->copyFromReals(s.get(), v);
-                si->getStateSpace()->enforceBounds(s.get());  // normalises the quaternion the text rounded
+                si->getStateSpace()->enforceBounds(s.get()); // normalises the quaternion the text rounded
                 path->append(s.get());
             }
             return path->getStateCount() ? path : nullptr;
@@ -471,16 +470,17 @@ if len(set(c for c, _, _ in points)) >= 2:
                 q += c == '\'' ? std::string("'\\''") : std::string(1, c);
             return q + "'";
         }
-    }  // namespace
+    } // namespace
 
     std::uint32_t runSeed(std::uint32_t baseSeed, const std::string &action, const std::string &planner, unsigned run)
     {
         // FNV-1a over the key, then a splitmix64 finaliser: the same on every machine and standard library.
         std::uint64_t h = 1469598103934665603ull;
-        auto mix = [&h](const std::string &s) {
+        auto mix = [&h](const std::string &s)
+        {
             for (unsigned char c : s)
                 h = (h ^ c) * 1099511628211ull;
-            h = (h ^ 0xffu) * 1099511628211ull;  // separator, so ("ab","c") differs from ("a","bc")
+            h = (h ^ 0xffu) * 1099511628211ull; // separator, so ("ab","c") differs from ("a","bc")
         };
         mix(std::to_string(baseSeed));
         mix(action);
@@ -490,7 +490,7 @@ if len(set(c for c, _, _ in points)) >= 2:
         h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
         h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
         h ^= h >> 31;
-        return static_cast<std::uint32_t>(h % 2147483646u) + 1u;  // in [1, 2^31 - 1]: OMPL ignores seed 0
+        return static_cast<std::uint32_t>(h % 2147483646u) + 1u; // in [1, 2^31 - 1]: OMPL ignores seed 0
     }
 
     CampaignOutcome runCampaign(const Campaign &campaign, const BenchOptions &options)
@@ -505,7 +505,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                 std::string known;
                 for (const auto &p : campaign.planners)
                     known += (known.empty() ? "" : ", ") + p.name;
-                throw InputError({exp.file}, "--only names '" + name + "', which is not a planner of the campaign (" + known + ")");
+                throw InputError({exp.file},
+                                 "--only names '" + name + "', which is not a planner of the campaign (" + known + ")");
             }
         if (options.shardCount == 0 || options.shardIndex == 0 || options.shardIndex > options.shardCount)
             throw InputError({exp.file}, "--shard I/N needs 1 <= I <= N");
@@ -523,8 +524,9 @@ if len(set(c for c, _, _ in points)) >= 2:
                                                       "); choose another --out, or run it with the same options");
         }
         if (existing > 0 && !options.resume)
-            throw InputError({out.string()}, "already holds " + std::to_string(existing) +
-                                                 " finished runs; pass --resume to complete that campaign, or choose another --out");
+            throw InputError({out.string()},
+                             "already holds " + std::to_string(existing) +
+                                 " finished runs; pass --resume to complete that campaign, or choose another --out");
         writeAtomically(meta, fp.dump(2) + "\n");
 
         // The units of work: (action, planner, run), numbered in campaign order; a shard takes every N-th.
@@ -542,8 +544,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                     const std::size_t index = (a * campaign.planners.size() + p) * runs + r;
                     if (index % options.shardCount != options.shardIndex - 1)
                         continue;
-                    if (!options.only.empty() &&
-                        std::find(options.only.begin(), options.only.end(), campaign.planners[p].name) == options.only.end())
+                    if (!options.only.empty() && std::find(options.only.begin(), options.only.end(),
+                                                           campaign.planners[p].name) == options.only.end())
                         continue;
                     ++outcome.selected;
                     if (fs::exists(recordPath(out, exp.actions[a].id, campaign.planners[p].name, r)))
@@ -559,14 +561,25 @@ if len(set(c for c, _, _ in points)) >= 2:
             env = Environment::load(exp.scenePath);
             kb.emplace(buildKnowledge(*env, exp.actions, exp.knowledge));
         }
-        const auto t0 = std::chrono::steady_clock::now();
-        std::size_t next = 0;
-        while (next < todo.size() && !outcome.interrupted)
+        // Runs in run-major order (run 0 of every action and planner, then run 1, ...), so that a campaign cut
+        // short has every pair at the same number of runs, give or take one.
+        std::stable_sort(todo.begin(), todo.end(), [](const Unit &x, const Unit &y) { return x.run < y.run; });
+        struct ActionContext
         {
-            const ActionSpec &action = exp.actions[todo[next].action];
-            auto si = makeSpaceInformation(*env, action.object);
-            QueryConstructor ppqc(*env, *kb);
-
+            ob::SpaceInformationPtr si;
+            std::unique_ptr<QueryConstructor> ppqc;
+        };
+        std::vector<ActionContext> contexts(exp.actions.size());
+        auto context = [&](std::size_t a) -> ActionContext &
+        {
+            ActionContext &ctx = contexts[a];
+            if (ctx.si)
+                return ctx;
+            const ActionSpec &action = exp.actions[a];
+            ctx.si = makeSpaceInformation(*env, action.object);
+            ctx.ppqc = std::make_unique<QueryConstructor>(*env, *kb);
+            auto &si = ctx.si;
+            auto &ppqc = *ctx.ppqc;
             // The oracle: validating the known-good path (straight approach to the aligned pose above the
             // opening, then the straight insertion) at the planning resolution; the median of five.
             {
@@ -596,73 +609,82 @@ if len(set(c for c, _, _ in points)) >= 2:
                 fs::create_directories(out / "oracle");
                 writeAtomically(out / "oracle" / (action.id + ".json"), o.dump(2) + "\n");
             }
-
-            for (; next < todo.size() && exp.actions[todo[next].action].id == action.id; ++next)
+            return ctx;
+        };
+        const auto t0 = std::chrono::steady_clock::now();
+        for (const Unit &u : todo)
+        {
+            const ActionSpec &action = exp.actions[u.action];
+            ActionContext &ctx = context(u.action);
+            const ob::SpaceInformationPtr &si = ctx.si;
+            QueryConstructor &ppqc = *ctx.ppqc;
+            if (stopRequested())
             {
-                if (stopRequested())
-                {
-                    outcome.interrupted = true;
-                    break;
-                }
-                const Unit &u = todo[next];
-                const CampaignPlanner &p = campaign.planners[u.planner];
-                const std::uint32_t seed = runSeed(campaign.seed, action.id, p.name, u.run);
-                reseed(seed);
-                PathPlanningQueryPtr query = ppqc.construct(action, si, seed);
-                // An explicit objective whose first solution satisfies it: BIT* would otherwise install one with
-                // threshold 0 on the shared problem and make every later planner run to the limit.
-                auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-                objective->setCostThreshold(objective->infiniteCost());
-                query->setOptimizationObjective(objective);
-                QuerySetup setup(si, query);
-                ompl::tools::Benchmark bench(setup, action.id);
-                bench.addPlanner(makePlanner(p, si, env));
-                ompl::tools::Benchmark::Request req(time, campaign.memory, 1);
-                req.displayProgress = false;
-                req.saveConsoleOutput = false;
-                req.simplify = false;
-                const auto w0 = std::chrono::steady_clock::now();
-                bench.benchmark(req);
-                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-                if (stopRequested())
-                {
-                    // The run was cut short: keeping it would record a failure that did not happen.
-                    outcome.interrupted = true;
-                    break;
-                }
-                const auto &data = bench.getRecordedExperimentData();
-                auto properties = data.planners.at(0).runs.at(0);
-                properties["seed INTEGER"] = std::to_string(seed);
-                properties["run INTEGER"] = std::to_string(u.run);
-                json rec = {{"action", action.id},
-                            {"planner", p.name},
-                            {"logged_name", data.planners.at(0).name},
-                            {"run", u.run},
-                            {"seed", seed},
-                            {"time_limit", time},
-                            {"wall", wall},
-                            {"properties", properties},
-                            {"common", data.planners.at(0).common},
-                            {"host", data.host},
-                            {"cpu", data.cpuInfo},
-                            {"setup", data.setupInfo}};
-                if (query->hasExactSolution())
-                {
-                    std::ostringstream path;
-                    path << std::setprecision(17);
-                    query->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
-                    rec["path"] = path.str();
-                }
-                const fs::path file = recordPath(out, action.id, p.name, u.run);
-                fs::create_directories(file.parent_path());
-                writeAtomically(file, rec.dump() + "\n");
-                ++outcome.ran;
-                const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                if (options.progress)
-                    std::fprintf(stderr, "\r[bench] run %zu of %zu  %s / %s  elapsed %.0f s  remaining ~%.0f s   ",
-                                 outcome.skipped + outcome.ran, outcome.selected, action.id.c_str(), p.name.c_str(), elapsed,
-                                 elapsed / outcome.ran * (todo.size() - outcome.ran));
+                outcome.interrupted = true;
+                break;
             }
+            const CampaignPlanner &p = campaign.planners[u.planner];
+            const std::uint32_t seed = runSeed(campaign.seed, action.id, p.name, u.run);
+            reseed(seed);
+            PathPlanningQueryPtr query = ppqc.construct(action, si, seed);
+            // An explicit objective whose first solution satisfies it: BIT* would otherwise install one with
+            // threshold 0 on the shared problem and make every later planner run to the limit.
+            auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+            objective->setCostThreshold(objective->infiniteCost());
+            query->setOptimizationObjective(objective);
+            QuerySetup setup(si, query);
+            ompl::tools::Benchmark bench(setup, action.id);
+            ob::PlannerPtr planner = makePlanner(p, si, env);
+            if (auto ml = std::dynamic_pointer_cast<MultiLevelPlanner>(planner))
+                ml->setTimeLimit(time);
+            else if (auto stock = std::dynamic_pointer_cast<StockPlanner>(planner))
+                stock->setTimeLimit(time);
+            bench.addPlanner(planner);
+            ompl::tools::Benchmark::Request req(time, campaign.memory, 1);
+            req.displayProgress = false;
+            req.saveConsoleOutput = false;
+            req.simplify = false;
+            const auto w0 = std::chrono::steady_clock::now();
+            bench.benchmark(req);
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+            if (stopRequested())
+            {
+                // The run was cut short: keeping it would record a failure that did not happen.
+                outcome.interrupted = true;
+                break;
+            }
+            const auto &data = bench.getRecordedExperimentData();
+            auto properties = data.planners.at(0).runs.at(0);
+            properties["seed INTEGER"] = std::to_string(seed);
+            properties["run INTEGER"] = std::to_string(u.run);
+            json rec = {{"action", action.id},
+                        {"planner", p.name},
+                        {"logged_name", data.planners.at(0).name},
+                        {"run", u.run},
+                        {"seed", seed},
+                        {"time_limit", time},
+                        {"wall", wall},
+                        {"properties", properties},
+                        {"common", data.planners.at(0).common},
+                        {"host", data.host},
+                        {"cpu", data.cpuInfo},
+                        {"setup", data.setupInfo}};
+            if (query->hasExactSolution())
+            {
+                std::ostringstream path;
+                path << std::setprecision(17);
+                query->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
+                rec["path"] = path.str();
+            }
+            const fs::path file = recordPath(out, action.id, p.name, u.run);
+            fs::create_directories(file.parent_path());
+            writeAtomically(file, rec.dump() + "\n");
+            ++outcome.ran;
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (options.progress)
+                std::fprintf(stderr, "\r[bench] run %zu of %zu  %s / %s  elapsed %.0f s  remaining ~%.0f s   ",
+                             outcome.skipped + outcome.ran, outcome.selected, action.id.c_str(), p.name.c_str(),
+                             elapsed, elapsed / outcome.ran * (todo.size() - outcome.ran));
         }
         if (options.progress && outcome.ran)
             std::fprintf(stderr, "\n");
@@ -678,17 +700,20 @@ if len(set(c for c, _, _ in points)) >= 2:
         {
             const fs::path meta = fs::path(d) / "campaign.json";
             if (!fs::exists(meta))
-                throw InputError({d}, "not a campaign directory (no campaign.json): give the --out directories of `bench`");
+                throw InputError({d},
+                                 "not a campaign directory (no campaign.json): give the --out directories of `bench`");
             const json j = readJson(meta);
             if (fp.is_null())
                 fp = j;
             else if (const std::string diff = differences(fp, j); !diff.empty())
-                throw InputError({meta.string()}, "belongs to another campaign than " + (fs::path(dirs.front()) / "campaign.json").string() +
+                throw InputError({meta.string()}, "belongs to another campaign than " +
+                                                      (fs::path(dirs.front()) / "campaign.json").string() +
                                                       " (they differ in " + diff + ")");
         }
         if (fs::exists(out / "campaign.json"))
             if (const std::string diff = differences(readJson(out / "campaign.json"), fp); !diff.empty())
-                throw InputError({(out / "campaign.json").string()}, "belongs to another campaign (it differs in " + diff + ")");
+                throw InputError({(out / "campaign.json").string()},
+                                 "belongs to another campaign (it differs in " + diff + ")");
         fs::create_directories(out / "runs");
         fs::create_directories(out / "oracle");
         writeAtomically(out / "campaign.json", fp.dump(2) + "\n");
@@ -713,8 +738,9 @@ if len(set(c for c, _, _ in points)) >= 2:
                 {
                     const json a = readJson(target), b = json::parse(text);
                     if (a.value("seed", 0u) != b.value("seed", 0u))
-                        throw InputError({e.path().string()}, "disagrees with " + target.string() + " on the seed of the run");
-                    continue;  // the same run, done twice (a shard rerun): keep the first
+                        throw InputError({e.path().string()},
+                                         "disagrees with " + target.string() + " on the seed of the run");
+                    continue; // the same run, done twice (a shard rerun): keep the first
                 }
                 fs::create_directories(target.parent_path());
                 writeAtomically(target, text);
@@ -739,7 +765,7 @@ if len(set(c for c, _, _ in points)) >= 2:
         std::size_t present = 0;
         std::vector<std::string> logs, missing;
         json clearance = json::object();
-        std::shared_ptr<const Environment> env;  // loaded for the trajectories only
+        std::shared_ptr<const Environment> env; // loaded for the trajectories only
         og::SimpleSetup logSetup(std::make_shared<ob::SE3StateSpace>());
 
         for (const auto &action : actions)
@@ -786,14 +812,17 @@ if len(set(c for c, _, _ in points)) >= 2:
             const double oracleTime = oracle.is_null() ? std::nan("") : oracle.at("seconds").get<double>();
             if (!oracle.is_null())
             {
-                const double pct = oracle.at("clearance_percent").is_number() ? oracle.at("clearance_percent").get<double>() : std::nan("");
+                const double pct = oracle.at("clearance_percent").is_number()
+                                       ? oracle.at("clearance_percent").get<double>()
+                                       : std::nan("");
                 if (!std::isnan(pct))
                     clearance[id] = pct;
                 body << " (goal place " << oracle.at("goal_place").get<std::string>() << ", radial clearance "
                      << fixed(oracle.at("clearance").get<double>() * 1e3, 3) << " mm = " << fixed(pct, 2) << " %)\n\n"
-                     << "Oracle (straight approach " << (oracle.at("approach_valid").get<bool>() ? "valid" : "in collision")
-                     << ", straight insertion " << (oracle.at("insertion_valid").get<bool>() ? "valid" : "in collision")
-                     << ") validated in " << fixed(oracleTime * 1e3, 2) << " ms (median of 5).\n\n";
+                     << "Oracle (straight approach "
+                     << (oracle.at("approach_valid").get<bool>() ? "valid" : "in collision") << ", straight insertion "
+                     << (oracle.at("insertion_valid").get<bool>() ? "valid" : "in collision") << ") validated in "
+                     << fixed(oracleTime * 1e3, 2) << " ms (median of 5).\n\n";
             }
             else
                 body << "\n\n(no oracle measurement in this directory)\n\n";
@@ -836,7 +865,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                     const auto run = rec.at("properties").get<ompl::tools::Benchmark::RunProperties>();
                     pe.runs.push_back(run);
                     e.totalDuration += rec.value("wall", 0.0);
-                    const bool ok = number(run, "solved BOOLEAN") > 0 && number(run, "approximate solution BOOLEAN") <= 0;
+                    const bool ok =
+                        number(run, "solved BOOLEAN") > 0 && number(run, "approximate solution BOOLEAN") <= 0;
                     s.solved += ok ? 1 : 0;
                     ++s.n;
                     t.push_back(ok ? number(run, "time REAL") : time);
@@ -871,7 +901,8 @@ if len(set(c for c, _, _ in points)) >= 2:
 
             // A reference median is a lower bound when at least half its runs were unsolved (counted at the limit).
             auto censored = [](const Stats &s) { return 2 * (s.n - s.solved) >= s.n; };
-            auto ratio = [&](const Stats *ref, const Stats &s) -> std::string {
+            auto ratio = [&](const Stats *ref, const Stats &s) -> std::string
+            {
                 if (!ref)
                     return "-";
                 return (censored(*ref) ? "≥" : "") + fixed(ref->median / s.median, 1);
@@ -885,17 +916,20 @@ if len(set(c for c, _, _ in points)) >= 2:
                     bestStock = &s;
             }
             if (bestStock)
-                body << "Best stock planner: " << bestStock->name << " (median " << fixed(bestStock->median, 3) << " s, "
-                     << bestStock->solved << "/" << bestStock->n << " solved" << (censored(*bestStock) ? "; a lower bound" : "")
-                     << ").\n\n";
-            body << "| planner | solved | median time (s) | quartiles (s) | x oracle | speed-up over G | speed-up over best stock "
-                    "| median samples | median collision checks | median path length | max overshoot of unsolved (ms) |\n"
+                body << "Best stock planner: " << bestStock->name << " (median " << fixed(bestStock->median, 3)
+                     << " s, " << bestStock->solved << "/" << bestStock->n << " solved"
+                     << (censored(*bestStock) ? "; a lower bound" : "") << ").\n\n";
+            body << "| planner | solved | median time (s) | quartiles (s) | x oracle | speed-up over G | speed-up over "
+                    "best stock "
+                    "| median samples | median collision checks | median path length | max overshoot of unsolved (ms) "
+                    "|\n"
                  << "|---|---|---|---|---|---|---|---|---|---|---|\n";
             for (const auto &s : stats)
                 body << "| " << s.name << " | " << s.solved << "/" << s.n << " | " << fixed(s.median, 3) << " | "
                      << fixed(s.q1, 3) << " - " << fixed(s.q3, 3) << " | " << fixed(s.median / oracleTime, 1) << " | "
                      << ratio(g, s) << " | " << ratio(bestStock, s) << " | " << fixed(s.samples, 0) << " | "
-                     << fixed(s.checks, 0) << " | " << fixed(s.length, 3) << " | " << fixed(s.overshoot * 1e3, 1) << " |\n";
+                     << fixed(s.checks, 0) << " | " << fixed(s.length, 3) << " | " << fixed(s.overshoot * 1e3, 1)
+                     << " |\n";
 
             // For the first solved run of each planner: its path and the scene with the object drawn along it.
             for (const auto &s : stats)
@@ -932,8 +966,9 @@ if len(set(c for c, _, _ in points)) >= 2:
         std::ostringstream summary;
         const std::size_t expected = actions.size() * planners.size() * runs;
         summary << "# Campaign " << fs::path(fp.at("campaign_file").get<std::string>()).filename().string() << "\n\n"
-                << "Scene `" << fp.at("scene").get<std::string>() << "`, " << runs << " runs per planner, time limit " << time
-                << " s, base seed " << fp.at("seed") << ". Times of unsolved runs are counted at the limit; a ratio marked ≥ "
+                << "Scene `" << fp.at("scene").get<std::string>() << "`, " << runs << " runs per planner, time limit "
+                << time << " s, base seed " << fp.at("seed")
+                << ". Times of unsolved runs are counted at the limit; a ratio marked ≥ "
                 << "is a lower bound (its reference solved at most half its runs). Every run's seed is in "
                 << "runs/ACTION/PLANNER/RUN.json and in the `seed` column of the database's runs table.\n";
         if (present < expected)
@@ -972,7 +1007,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                 if (std::system(plot.c_str()) != 0)
                     summary << "\n(plotting failed: see statistics.txt)\n";
                 else
-                    summary << "\nPlots: time.png, samples.png" << (fs::exists(dir / "clearance.png") ? ", clearance.png" : "")
+                    summary << "\nPlots: time.png, samples.png"
+                            << (fs::exists(dir / "clearance.png") ? ", clearance.png" : "")
                             << ". Database: results.db (Planner Arena opens it).\n";
             }
         }
@@ -980,4 +1016,4 @@ if len(set(c for c, _, _ in points)) >= 2:
         writeAtomically(dir / "summary.md", text);
         return text;
     }
-}  // namespace ompl_semantic
+} // namespace ompl_semantic

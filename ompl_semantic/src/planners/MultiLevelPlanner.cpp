@@ -152,7 +152,7 @@ namespace ompl_semantic
         ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
         try
         {
-            const ob::PlannerTerminationCondition stop = withStopRequest(ptc);
+            const ob::PlannerTerminationCondition stop = withStopRequest(ptc, timeLimit_);
             status = options_.topological ? solveSteps(stop) : solveDirect(stop);
         }
         catch (...)

@@ -65,7 +65,7 @@ namespace ompl_semantic
         try
         {
             inner_->clear();  // drops samplers allocated before ours were installed
-            status = inner_->solve(withStopRequest(ptc));
+            status = inner_->solve(withStopRequest(ptc, timeLimit_));
         }
         catch (...)
         {

@@ -25,9 +25,12 @@ namespace ompl_semantic
         stopFlag.store(false, std::memory_order_relaxed);
     }
 
-    ompl::base::PlannerTerminationCondition withStopRequest(const ompl::base::PlannerTerminationCondition &ptc)
+    ompl::base::PlannerTerminationCondition withStopRequest(const ompl::base::PlannerTerminationCondition &ptc,
+                                                            double timeLimit)
     {
-        return ompl::base::plannerOrTerminationCondition(
-            ptc, ompl::base::PlannerTerminationCondition([] { return stopRequested(); }));
+        ompl::base::PlannerTerminationCondition stop([] { return stopRequested(); });
+        if (timeLimit > 0.0)
+            stop = ompl::base::plannerOrTerminationCondition(stop, ompl::base::timedPlannerTerminationCondition(timeLimit));
+        return ompl::base::plannerOrTerminationCondition(ptc, stop);
     }
 }  // namespace ompl_semantic

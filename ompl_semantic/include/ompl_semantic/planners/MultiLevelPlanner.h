@@ -48,6 +48,10 @@ namespace ompl_semantic
         const std::vector<std::string> &stepReports() const { return stepReports_; }
 
         void setInnerPlanner(const std::string &name);
+        /** \brief A time limit of its own, checked at every evaluation of the termination condition; 0 = none.
+            ompl::tools::Benchmark evaluates its condition only every 0.1 s, so a campaign sets this to the run's
+            limit to keep the overshoot to one planner iteration. */
+        void setTimeLimit(double seconds) { timeLimit_ = seconds; }
         const std::string &getInnerPlanner() const { return inner_; }
         void setRange(double r) { range_ = r; }
         double getRange() const { return range_; }
@@ -75,6 +79,7 @@ namespace ompl_semantic
         unsigned getKeyAttempts() const { return keyAttempts_; }
 
     private:
+        double timeLimit_ = 0.0;
         struct Step
         {
             int place = -1;   ///< the place crossed

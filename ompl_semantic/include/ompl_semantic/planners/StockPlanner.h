@@ -23,10 +23,15 @@ namespace ompl_semantic
         void clear() override;
         void getPlannerData(ompl::base::PlannerData &data) const override;
         const ompl::base::PlannerPtr &inner() const { return inner_; }
+        /** \brief A time limit of its own, checked at every evaluation of the termination condition; 0 = none.
+            ompl::tools::Benchmark evaluates its condition only every 0.1 s, so a campaign sets this to the run's
+            limit to keep the overshoot to one planner iteration. */
+        void setTimeLimit(double seconds) { timeLimit_ = seconds; }
 
     private:
         ompl::base::PlannerPtr inner_;
         std::string validStateSampler_;
+        double timeLimit_ = 0.0;
         std::map<std::string, std::string> properties_;
     };
 }  // namespace ompl_semantic

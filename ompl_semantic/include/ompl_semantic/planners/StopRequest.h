@@ -10,6 +10,7 @@ namespace ompl_semantic
     /** \brief Whether requestStop() was called since the last clearStopRequest(). */
     bool stopRequested() noexcept;
     void clearStopRequest() noexcept;
-    /** \brief \a ptc, or a stop request. */
-    ompl::base::PlannerTerminationCondition withStopRequest(const ompl::base::PlannerTerminationCondition &ptc);
+    /** \brief \a ptc, or a stop request, or (when \a timeLimit > 0) \a timeLimit seconds from now. */
+    ompl::base::PlannerTerminationCondition withStopRequest(const ompl::base::PlannerTerminationCondition &ptc,
+                                                            double timeLimit = 0.0);
 }  // namespace ompl_semantic
