@@ -10,13 +10,15 @@ for scene in pen_penbox shape_sorter; do
     "$BUILD_DIR/bin/ompl-semantic" check "$ROOT/scenes/$scene/scene.yaml"
     echo
 done
-if [ "${FULL:-0}" = 1 ]; then
-    ARGS=()
-else
-    ARGS=(--runs 2 --time 8 --only G,GO,GTO,RRTConnect,KPIECE1)
-fi
 for campaign in pen_penbox shape_sorter; do
-    "$BUILD_DIR/bin/ompl-semantic" bench "$ROOT/config/$campaign.yaml" --out "$OUT/$campaign" "${ARGS[@]}"
+    if [ "${FULL:-0}" = 1 ]; then
+        # The full campaign resumes where an interrupted one stopped.
+        "$BUILD_DIR/bin/ompl-semantic" bench "$ROOT/config/$campaign.yaml" --out "$OUT/full/$campaign" --resume
+    else
+        rm -rf "$OUT/small/$campaign"
+        "$BUILD_DIR/bin/ompl-semantic" bench "$ROOT/config/$campaign.yaml" --out "$OUT/small/$campaign" \
+            --runs 2 --time 8 --only G,GO,GTO,RRTConnect,KPIECE1
+    fi
     echo
 done
 echo "results (logs, results.db for Planner Arena, plots, trajectories) are in $OUT"
