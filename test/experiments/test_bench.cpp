@@ -50,9 +50,17 @@ namespace
                "campaign:\n  runs: 2\n  time: 1\n  seed: 3\n  planners:\n" + planners;
     }
 
+    /** A directory of this process: CTest runs each test in a process of its own, in parallel. */
+    fs::path scratch()
+    {
+        const fs::path dir = fs::path(::testing::TempDir()) / ("ompl_semantic_bench_" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+        return dir;
+    }
+
     std::string write(const std::string &name, const std::string &text)
     {
-        const fs::path dir = fs::path(::testing::TempDir()) / "bench_test";
+        const fs::path dir = scratch() / "files";
         fs::create_directories(dir);
         const std::string path = (dir / name).string();
         std::ofstream(path) << text;
@@ -63,7 +71,7 @@ namespace
 TEST(Bench, TinyCampaignWritesEveryOutput)
 {
     const std::string file = write("tiny.yaml", campaign("    - {strategy: G}\n    - {strategy: GTO}\n    - {planner: RRTConnect}\n"));
-    const std::string out = (fs::path(::testing::TempDir()) / "bench_tiny_out").string();
+    const std::string out = (scratch() / "bench_tiny_out").string();
     fs::remove_all(out);
     const CliRun r = cli("bench " + file + " --out " + out + " --quiet");
     ASSERT_EQ(r.status, 0) << r.output;
@@ -191,22 +199,25 @@ namespace
         return false;
     }
 
-    /** GTO runs first (fast), then G, which never solves in 1 s at 2 % clearance: a kill lands in a G run. */
+    /** GTO runs first (fast), then G, which never solves in 1 s at 2 % clearance: a kill lands in a G run. The
+        uninterrupted campaign runs once per process; each test checks that it ran. */
     class Resumable : public ::testing::Test
     {
     protected:
-        static void SetUpTestSuite()
+        void SetUp() override
         {
-            file_ = new std::string(write("resumable.yaml", campaign("    - {strategy: GTO}\n    - {strategy: G}\n")));
-            full_ = new std::string((fs::path(::testing::TempDir()) / "bench_full").string());
-            fs::remove_all(*full_);
-            const CliRun r = cli("bench " + *file_ + " --runs 3 --out " + *full_ + " --quiet");
-            ASSERT_EQ(r.status, 0) << r.output;
+            static const std::string file = write("resumable.yaml", campaign("    - {strategy: GTO}\n    - {strategy: G}\n"));
+            static const std::string full = (scratch() / "bench_full").string();
+            static const CliRun run = [] {
+                fs::remove_all(full);
+                return cli("bench " + file + " --runs 3 --out " + full + " --quiet");
+            }();
+            ASSERT_EQ(run.status, 0) << run.output;
+            file_ = &file;
+            full_ = &full;
         }
-        static std::string *file_, *full_;
+        const std::string *file_ = nullptr, *full_ = nullptr;
     };
-    std::string *Resumable::file_ = nullptr;
-    std::string *Resumable::full_ = nullptr;
 }  // namespace
 
 TEST_F(Resumable, UninterruptedCampaignSolvesGtoAndReproducesItsPathsFromTheSeeds)
@@ -219,7 +230,7 @@ TEST_F(Resumable, UninterruptedCampaignSolvesGtoAndReproducesItsPathsFromTheSeed
         EXPECT_FALSE(runs.at({"insert_o4", "GTO", r}).path.empty());
     }
     // The same seeds again, in another directory: the same paths.
-    const std::string again = (fs::path(::testing::TempDir()) / "bench_again").string();
+    const std::string again = (scratch() / "bench_again").string();
     fs::remove_all(again);
     const CliRun r = cli("bench " + *file_ + " --runs 3 --only GTO --out " + again + " --quiet");
     ASSERT_EQ(r.status, 0) << r.output;
@@ -232,7 +243,7 @@ TEST_F(Resumable, UninterruptedCampaignSolvesGtoAndReproducesItsPathsFromTheSeed
 
 TEST_F(Resumable, KilledCampaignKeepsItsFinishedRunsAndResumeCompletesIt)
 {
-    const std::string out = (fs::path(::testing::TempDir()) / "bench_killed").string();
+    const std::string out = (scratch() / "bench_killed").string();
     fs::remove_all(out);
     const pid_t pid = spawnBench({*file_, "--runs", "3", "--out", out, "--quiet"}, out + ".txt");
     ASSERT_GT(pid, 0);
@@ -263,7 +274,7 @@ TEST_F(Resumable, KilledCampaignKeepsItsFinishedRunsAndResumeCompletesIt)
 
 TEST_F(Resumable, SigtermStopsTheCurrentRunAndKeepsTheFinishedOnes)
 {
-    const std::string out = (fs::path(::testing::TempDir()) / "bench_sigterm").string();
+    const std::string out = (scratch() / "bench_sigterm").string();
     fs::remove_all(out);
     const pid_t pid = spawnBench({*file_, "--runs", "3", "--out", out, "--quiet"}, out + ".txt");
     ASSERT_GT(pid, 0);
@@ -288,7 +299,7 @@ TEST_F(Resumable, SigtermStopsTheCurrentRunAndKeepsTheFinishedOnes)
 
 TEST_F(Resumable, TwoShardsMergedEqualTheUnshardedCampaign)
 {
-    const std::string base = (fs::path(::testing::TempDir()) / "bench_shard").string();
+    const std::string base = (scratch() / "bench_shard").string();
     for (const char *s : {"1", "2", "m"})
         fs::remove_all(base + s);
     CliRun r = cli("bench " + *file_ + " --runs 3 --shard 1/2 --out " + base + "1 --quiet");

@@ -284,8 +284,13 @@ namespace ompl_semantic
         // while there and rely on collision checks at the finest step, which is the discrete guarantee.
         int skipDistance = 0;
         double step = minStep;
-        while (true)
+        for (unsigned iteration = 1;; ++iteration)
         {
+            if (abandon_ && iteration % 32 == 0 && abandon_())
+            {
+                ok = false;
+                break;
+            }
             si_->getStateSpace()->interpolate(s1, s2, t, s);
             if (!si_->isValid(s))
             {

@@ -65,7 +65,9 @@ namespace ompl_semantic
         try
         {
             inner_->clear();  // drops samplers allocated before ours were installed
-            status = inner_->solve(withStopRequest(ptc, timeLimit_));
+            const ob::PlannerTerminationCondition stop = withStopRequest(ptc, timeLimit_);
+            InterruptibleMotionChecks interruptible(si_, stop);
+            status = inner_->solve(stop);
         }
         catch (...)
         {

@@ -2,6 +2,8 @@
 
 #include <atomic>
 
+#include "ompl_semantic/environment/CollisionWorld.h"
+
 namespace ompl_semantic
 {
     namespace
@@ -32,5 +34,19 @@ namespace ompl_semantic
         if (timeLimit > 0.0)
             stop = ompl::base::plannerOrTerminationCondition(stop, ompl::base::timedPlannerTerminationCondition(timeLimit));
         return ompl::base::plannerOrTerminationCondition(ptc, stop);
+    }
+
+    InterruptibleMotionChecks::InterruptibleMotionChecks(const ompl::base::SpaceInformationPtr &si,
+                                                         const ompl::base::PlannerTerminationCondition &ptc)
+      : validator_(std::dynamic_pointer_cast<ClearanceMotionValidator>(si->getMotionValidator()))
+    {
+        if (validator_)
+            validator_->setAbandonCondition([&ptc] { return ptc(); });
+    }
+
+    InterruptibleMotionChecks::~InterruptibleMotionChecks()
+    {
+        if (validator_)
+            validator_->setAbandonCondition(nullptr);
     }
 }  // namespace ompl_semantic

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include <atomic>
 #include <memory>
 #include <string>
@@ -127,6 +129,10 @@ namespace ompl_semantic
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                          std::pair<ompl::base::State *, double> &lastValid) const override;
         double resolution() const { return resolution_; }
+        /** \brief While set, a motion check gives up as soon as \a abandon returns true (it is asked every 32
+            steps) and reports the motion invalid, which is always safe. A planner sets its termination condition
+            here during solve(), so that one long check at a fine resolution cannot outlast the time limit. */
+        void setAbandonCondition(std::function<bool()> abandon) { abandon_ = std::move(abandon); }
 
     private:
         /** Largest t in [0, 1] up to which the motion is valid; 1 if the whole motion is. */
@@ -134,5 +140,6 @@ namespace ompl_semantic
         std::shared_ptr<const CollisionWorld> world_;
         double resolution_;
         double radius_;
+        std::function<bool()> abandon_;
     };
 }  // namespace ompl_semantic

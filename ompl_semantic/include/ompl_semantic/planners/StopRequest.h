@@ -1,6 +1,9 @@
 #pragma once
 
+#include <memory>
+
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
 
 namespace ompl_semantic
 {
@@ -13,4 +16,21 @@ namespace ompl_semantic
     /** \brief \a ptc, or a stop request, or (when \a timeLimit > 0) \a timeLimit seconds from now. */
     ompl::base::PlannerTerminationCondition withStopRequest(const ompl::base::PlannerTerminationCondition &ptc,
                                                             double timeLimit = 0.0);
+
+    class ClearanceMotionValidator;
+
+    /** \brief While alive, motion checks of \a si's ClearanceMotionValidator (if it has one) give up once \a ptc
+        is true, reporting the motion invalid: one check of a long motion at a fine resolution could otherwise
+        outlast the time limit. \a ptc must outlive this object. */
+    class InterruptibleMotionChecks
+    {
+    public:
+        InterruptibleMotionChecks(const ompl::base::SpaceInformationPtr &si, const ompl::base::PlannerTerminationCondition &ptc);
+        ~InterruptibleMotionChecks();
+        InterruptibleMotionChecks(const InterruptibleMotionChecks &) = delete;
+        InterruptibleMotionChecks &operator=(const InterruptibleMotionChecks &) = delete;
+
+    private:
+        std::shared_ptr<ClearanceMotionValidator> validator_;
+    };
 }  // namespace ompl_semantic
