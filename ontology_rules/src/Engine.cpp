@@ -1,6 +1,7 @@
 // Checks (unknown predicates, arity, types, safety, stratification), compilation to join plans,
 // semi-naive evaluation, constraints, cardinality checks, queries and proofs.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -1564,10 +1565,53 @@ namespace ompl_semantic::datalog
             std::vector<std::string> vs;
             for (const auto &l : c.body)
                 literalVars(l, vs);
+            // Record the tuple matched by each positive atom, to locate a violation at its input (below).
+            std::vector<int> matchIdx;
+            std::vector<std::uint32_t> slotRel;
+            for (const auto &l : c.body)
+            {
+                const bool rel = l.kind == Literal::Kind::Positive && !hosts.count(l.atom.pred) &&
+                                 relId.count(l.atom.pred);
+                matchIdx.push_back(rel ? static_cast<int>(slotRel.size()) : -1);
+                if (rel)
+                    slotRel.push_back(relId.at(l.atom.pred));
+            }
             std::vector<bool> bound;
-            std::vector<Op> ops = cc.plan(body, bound, -1, nullptr, nullptr, {});
-            std::set<std::string> messages;
-            Exec ce{*this, std::vector<std::uint32_t>(cc.slots.size() + 1, 0), {0}};
+            std::vector<Op> ops = cc.plan(body, bound, -1, nullptr, &matchIdx, {});
+            std::map<std::string, SourceLocation> messages;
+            Exec ce{*this, std::vector<std::uint32_t>(cc.slots.size() + 1, 0),
+                    std::vector<std::uint32_t>(slotRel.size() + 1, 0)};
+            // A violation whose first matched input fact came from the host program with a file location as
+            // its label (e.g. an action of an experiment file) is reported there: that is what the user wrote
+            // and must change. Otherwise it is reported at the constraint.
+            auto locate = [&]() -> SourceLocation {
+                for (std::size_t slot = 0; provenance && slot < slotRel.size(); ++slot)
+                {
+                    const Relation &r = rels[slotRel[slot]];
+                    const std::uint32_t t = ce.matched[slot];
+                    if (t >= r.prov.size() || r.prov[t] == NONE || provData[r.prov[t]] != NONE)
+                        continue;
+                    const SourceLocation &src = sources[provData[r.prov[t] + 1]];
+                    if (src.line > 0)
+                        continue;  // a fact of a knowledge file
+                    const std::string &label = src.file;
+                    const std::size_t c2 = label.rfind(':');
+                    const std::size_t c1 = c2 == std::string::npos || c2 == 0 ? std::string::npos : label.rfind(':', c2 - 1);
+                    auto digits = [&](std::size_t from, std::size_t to) {
+                        if (from >= to)
+                            return false;
+                        for (std::size_t i = from; i < to; ++i)
+                            if (!std::isdigit(static_cast<unsigned char>(label[i])))
+                                return false;
+                        return to - from < 9;
+                    };
+                    if (c1 == std::string::npos || c1 == 0 || !digits(c1 + 1, c2) || !digits(c2 + 1, label.size()))
+                        continue;
+                    return SourceLocation{label.substr(0, c1), std::stoi(label.substr(c1 + 1, c2 - c1 - 1)),
+                                          std::stoi(label.substr(c2 + 1))};
+                }
+                return c.loc;
+            };
             auto collect = [&]() {
                 std::string m;
                 const std::string &t = c.message;
@@ -1587,11 +1631,12 @@ namespace ompl_semantic::datalog
                     }
                     m += t[i];
                 }
-                messages.insert(m);
+                if (!messages.count(m))
+                    messages.emplace(m, locate());
             };
             ce.run(ops, 0, collect);
-            for (const auto &m : messages)
-                diags.push_back({c.severity, c.loc, c.id, m});
+            for (const auto &[m, where] : messages)
+                diags.push_back({c.severity, where, c.id, m});
         }
 
         // ---- cardinality restrictions (closed world) ----

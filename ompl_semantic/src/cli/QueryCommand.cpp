@@ -51,15 +51,25 @@ namespace ompl_semantic::cli
         std::vector<std::string> knowledgeFiles;
         for (const auto &f : files)
         {
-            const YAML::Node root = loadYamlFile(f);
-            if (root.IsMap() && root["actions"] && root["scene"])
+            YAML::Node root;
+            try
+            {
+                root = loadYamlFile(f);
+            }
+            catch (const InputError &e)
+            {
+                // A knowledge file with a YAML syntax error is reported by the knowledge loader, with the others.
+                if (e.problem().rfind("YAML syntax error", 0) != 0)
+                    throw;
+            }
+            if (root.IsMap() && (root["actions"] || root["scene"]))
             {
                 experiments.push_back(loadExperiment(f));
                 envs.push_back(Environment::load(experiments.back().scenePath));
                 for (const auto &k : experiments.back().knowledge)
                     knowledgeFiles.push_back(k);
             }
-            else if (root.IsMap() && root["bodies"] && root["workspace"])
+            else if (root.IsMap() && (root["bodies"] || root["workspace"]))
                 envs.push_back(Environment::load(f));
             else
                 knowledgeFiles.push_back(f);
@@ -73,8 +83,15 @@ namespace ompl_semantic::cli
         for (const auto &e : experiments)
             for (const auto &a : e.actions)
                 emitActionFacts(a, kb);
-        kb.evaluate();
-        bool errors = false;
+        try
+        {
+            kb.evaluate();
+        }
+        catch (const datalog::DatalogError &)
+        {
+            // The derived-fact limit: the diagnostic is also in kb.diagnostics(), printed below.
+        }
+        bool errors = !kb.evaluated();
         for (const auto &d : kb.diagnostics())
         {
             std::cerr << d.str() << "\n";

@@ -705,19 +705,56 @@ namespace ompl_semantic
     // ----------------------------------------------------------------------------------------------
     // Files through assimp
 
-    TriangleMesh loadMeshFile(const std::string &path, double scale)
+    TriangleMesh loadMeshFile(const std::string &path, double scale, const MeshLimits &limits)
     {
         struct stat st;
         if (stat(path.c_str(), &st) != 0)
             throw InputError({path}, "mesh file does not exist");
         if (S_ISDIR(st.st_mode))
             throw InputError({path}, "mesh path is a directory, not a file");
+        if (!S_ISREG(st.st_mode))
+            throw InputError({path}, "mesh path is not a regular file");
         if (st.st_size == 0)
             throw InputError({path}, "mesh file is empty");
+        if (static_cast<std::size_t>(st.st_size) > limits.maxBytes)
+            throw InputError({path}, "mesh file has " + std::to_string(st.st_size) + " bytes, more than the limit of " +
+                                         std::to_string(limits.maxBytes) +
+                                         " (raise it with the scene key 'limits: {mesh_bytes: N}')");
         Assimp::Importer importer;
         importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-        const aiScene *scene = importer.ReadFile(
-            path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+        // Read without post-processing first, so that the triangle limit is checked before assimp
+        // triangulates and indexes a huge mesh.
+        const aiScene *raw = importer.ReadFile(path, 0);
+        if (!raw || !raw->mRootNode)
+            throw InputError({path}, std::string("assimp cannot read the mesh: ") + importer.GetErrorString());
+        {
+            // Count per node reference: an instanced mesh costs its triangles once per instance.
+            std::size_t count = 0;
+            std::function<void(const aiNode *, int)> visit = [&](const aiNode *node, int depth) {
+                if (depth > 1000)
+                    throw InputError({path}, "mesh node hierarchy is deeper than 1000 levels");
+                for (unsigned i = 0; i < node->mNumMeshes && count <= limits.maxTriangles; ++i)
+                {
+                    if (node->mMeshes[i] >= raw->mNumMeshes)
+                        throw InputError({path}, "mesh file references a mesh it does not contain");
+                    const aiMesh *mesh = raw->mMeshes[node->mMeshes[i]];
+                    for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+                        if (mesh->mFaces[f].mNumIndices >= 3)
+                            count += mesh->mFaces[f].mNumIndices - 2;
+                }
+                for (unsigned c = 0; c < node->mNumChildren && count <= limits.maxTriangles; ++c)
+                    visit(node->mChildren[c], depth + 1);
+            };
+            visit(raw->mRootNode, 0);
+            if (count > limits.maxTriangles)
+                throw InputError({path}, "mesh has more triangles than the limit of " +
+                                             std::to_string(limits.maxTriangles) +
+                                             " (raise it with the scene key 'limits: {mesh_triangles: N}')");
+            if (count == 0)
+                throw InputError({path}, "mesh has no triangles (only points or lines?)");
+        }
+        const aiScene *scene =
+            importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
         if (!scene || !scene->mRootNode)
             throw InputError({path}, std::string("assimp cannot read the mesh: ") + importer.GetErrorString());
         TriangleMesh out;
@@ -737,6 +774,11 @@ namespace ompl_semantic
                     const aiFace &face = mesh->mFaces[f];
                     if (face.mNumIndices != 3)
                         continue;
+                    bool inRange = true;
+                    for (int k = 0; k < 3; ++k)
+                        inRange = inRange && face.mIndices[k] < mesh->mNumVertices;
+                    if (!inRange)
+                        throw InputError({path}, "mesh face " + std::to_string(f + 1) + " refers to a vertex that does not exist");
                     out.triangles.push_back({offset + static_cast<int>(face.mIndices[0]),
                                              offset + static_cast<int>(face.mIndices[1]),
                                              offset + static_cast<int>(face.mIndices[2])});
@@ -747,12 +789,35 @@ namespace ompl_semantic
         };
         visit(scene->mRootNode, aiMatrix4x4());
         if (out.triangles.empty())
-            throw InputError({path}, "mesh has no triangles");
-        for (const auto &v : out.vertices)
-            if (!v.allFinite())
-                throw InputError({path}, "mesh has a vertex with a NaN or infinite coordinate");
+            throw InputError({path}, "mesh has no triangles (only points or lines?)");
+        for (std::size_t i = 0; i < out.vertices.size(); ++i)
+            if (!out.vertices[i].allFinite())
+                throw InputError({path}, "mesh vertex " + std::to_string(i + 1) + " has a NaN or infinite coordinate");
+        // Zero-area triangles (repeated or collinear vertices) carry no surface: a few are dropped, many mean
+        // that the file is broken or in the wrong units.
+        std::vector<std::array<int, 3>> kept;
+        std::size_t firstBad = 0, bad = 0;
+        for (std::size_t t = 0; t < out.triangles.size(); ++t)
+        {
+            const auto &tri = out.triangles[t];
+            const Eigen::Vector3d &a = out.vertices[tri[0]], &b = out.vertices[tri[1]], &c = out.vertices[tri[2]];
+            if (!(0.5 * (b - a).cross(c - a).norm() >= 1e-14))
+            {
+                if (bad++ == 0)
+                    firstBad = t + 1;
+                continue;
+            }
+            kept.push_back(tri);
+        }
+        if (bad * 10 > out.triangles.size())
+            throw InputError({path}, std::to_string(bad) + " of " + std::to_string(out.triangles.size()) +
+                                         " triangles are degenerate (zero area or repeated vertices; the first is "
+                                         "triangle " + std::to_string(firstBad) + ")");
+        out.triangles.swap(kept);
         // assimp keeps per-face vertices of STL files (their normals differ): join them by position.
         out.mergeVertices(1e-9);
+        if (out.triangles.empty())
+            throw InputError({path}, "every triangle of the mesh is degenerate");
         return out;
     }
 

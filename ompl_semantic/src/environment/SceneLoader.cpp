@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "ompl_semantic/environment/YamlReader.h"
 
@@ -13,15 +14,42 @@ namespace ompl_semantic
         const std::vector<std::string> kGeometryTypes = {"box",   "cylinder", "tipped_cylinder", "prism",
                                                          "polygon_prism", "block", "mesh"};
 
+        /** A length that a solid is built from: positive and at least 1e-6 m (below that the welding
+            tolerance cannot resolve it); the error points at the key's value. */
+        double feature(MapReader &r, const std::string &key)
+        {
+            const double v = r.positive(key);
+            if (v < 1e-6)
+            {
+                std::ostringstream got;
+                got << v;
+                r.fail(r.required(key), "'" + key + "' must be at least 1e-6 m, got " + got.str() +
+                                            " (lengths are in metres)");
+            }
+            return v;
+        }
+
+        /** A size limit of the `limits` key: a positive integer. */
+        std::size_t limit(MapReader &r, const std::string &key, std::size_t fallback)
+        {
+            if (!r.has(key))
+                return fallback;
+            YAML::Node n = r.required(key);
+            const double v = toNumber(r.file(), n, r.what() + ": '" + key + "'");
+            if (!(v >= 1.0) || v != std::floor(v) || v > 9.0e15)
+                r.fail(n, "'" + key + "' must be a positive integer, got " + n.Scalar());
+            return static_cast<std::size_t>(v);
+        }
+
         Section2D readSection(MapReader &r, const std::string &what)
         {
             const std::string shape = r.oneOf("shape", {"circle", "regular", "rectangle", "polygon"}, "");
             try
             {
                 if (shape == "circle")
-                    return Section2D::circle(r.positive("radius"), r.integer("segments", 32, 3, 1024));
+                    return Section2D::circle(feature(r, "radius"), r.integer("segments", 32, 3, 1024));
                 if (shape == "regular")
-                    return Section2D::regular(r.integer("sides", 0, 3, 1024), r.positive("circumradius"),
+                    return Section2D::regular(r.integer("sides", 0, 3, 1024), feature(r, "circumradius"),
                                               r.number("rotation", 0.0));
                 if (shape == "rectangle")
                 {
@@ -79,7 +107,7 @@ namespace ompl_semantic
             r.finish();
         }
 
-        void readGeometry(const std::string &file, const YAML::Node &node, RigidBody &b)
+        void readGeometry(const std::string &file, const YAML::Node &node, RigidBody &b, const MeshLimits &limits)
         {
             const std::string what = "body '" + b.name + "': geometry";
             MapReader r(file, node, what);
@@ -99,8 +127,8 @@ namespace ompl_semantic
                 }
                 else if (b.geometryType == "cylinder" || b.geometryType == "tipped_cylinder")
                 {
-                    const double radius = r.positive("radius");
-                    b.length = r.positive("length");
+                    const double radius = feature(r, "radius");
+                    b.length = feature(r, "length");
                     b.section = Section2D::circle(radius, r.integer("segments", 32, 3, 1024));
                     if (b.geometryType == "cylinder")
                         b.mesh = makePrism(*b.section, b.length);
@@ -116,15 +144,15 @@ namespace ompl_semantic
                 else if (b.geometryType == "prism")
                 {
                     b.sectionRotation = r.number("rotation", 0.0);
-                    b.section = Section2D::regular(r.integer("sides", 0, 3, 1024), r.positive("circumradius"),
+                    b.section = Section2D::regular(r.integer("sides", 0, 3, 1024), feature(r, "circumradius"),
                                                    b.sectionRotation);
-                    b.length = r.positive("length");
+                    b.length = feature(r, "length");
                     b.mesh = makePrism(*b.section, b.length);
                 }
                 else if (b.geometryType == "polygon_prism")
                 {
                     b.section = readSection(r, what);
-                    b.length = r.positive("length");
+                    b.length = feature(r, "length");
                     b.mesh = makePrism(*b.section, b.length);
                 }
                 else if (b.geometryType == "block")
@@ -138,6 +166,7 @@ namespace ompl_semantic
                     if (hs && !hs.IsSequence())
                         r.fail(hs, "'holes' must be a list");
                     std::set<std::string> names;
+                    std::vector<YAML::Node> atNodes;
                     for (std::size_t i = 0; hs && i < hs.size(); ++i)
                     {
                         MapReader h(file, hs[i], what + ": hole " + std::to_string(i + 1));
@@ -153,8 +182,12 @@ namespace ompl_semantic
                         if (info.cut.section.kind != Section2D::Kind::Regular && info.rotation != 0.0)
                             info.cut.section = info.cut.section.rotated(info.rotation);
                         sec.finish();
-                        info.cut.center = toVec2(file, h.required("at"), what + ": hole '" + info.cut.name + "': 'at'");
+                        atNodes.push_back(h.required("at"));
+                        info.cut.center = toVec2(file, atNodes.back(), what + ": hole '" + info.cut.name + "': 'at'");
                         info.cut.through = h.boolean("through", false);
+                        if (info.cut.through && h.has("depth"))
+                            h.fail(h.required("depth"), "a through hole has no 'depth' (remove it, or set through: false "
+                                                        "for a blind hole)");
                         if (!info.cut.through)
                         {
                             YAML::Node dn = h.required("depth");
@@ -169,7 +202,31 @@ namespace ompl_semantic
                         cuts.push_back(info.cut);
                         b.holes.push_back(info);
                     }
-                    b.mesh = makeBlockWithHoles(s, cuts);
+                    try
+                    {
+                        b.mesh = makeBlockWithHoles(s, cuts);
+                    }
+                    catch (const std::invalid_argument &e)
+                    {
+                        // Point at the first hole that makes the block invalid: the shortest failing prefix.
+                        for (std::size_t k = 1; k <= cuts.size(); ++k)
+                        {
+                            try
+                            {
+                                makeBlockWithHoles(s, std::vector<HoleCut>(cuts.begin(), cuts.begin() + k));
+                            }
+                            catch (const std::invalid_argument &)
+                            {
+                                const std::string named = "hole '" + cuts[k - 1].name + "'";
+                                const std::string problem = e.what();
+                                throw InputError(locationOf(file, atNodes[k - 1]),
+                                                 what + ": " +
+                                                     (problem.find(named) == std::string::npos ? named + ": " : "") +
+                                                     problem);
+                            }
+                        }
+                        throw;
+                    }
                 }
                 else  // mesh
                 {
@@ -182,18 +239,12 @@ namespace ompl_semantic
                     const double scale = r.positive("scale", 1.0);
                     try
                     {
-                        b.mesh = loadMeshFile(b.meshFile, scale);
+                        b.mesh = loadMeshFile(b.meshFile, scale, limits);
                     }
                     catch (const InputError &e)
                     {
                         throw InputError(locationOf(file, fn), what + ": " + e.what());
                     }
-                    const std::size_t bad = b.mesh.degenerateTriangles();
-                    if (bad * 10 > b.mesh.triangles.size())
-                        throw InputError(locationOf(file, fn),
-                                         what + ": " + b.meshFile + ": " + std::to_string(bad) + " of " +
-                                             std::to_string(b.mesh.triangles.size()) +
-                                             " triangles are degenerate (zero area)");
                 }
             }
             catch (const std::invalid_argument &e)
@@ -227,14 +278,14 @@ namespace ompl_semantic
                 {
                     p.kind = type == "cylinder" ? Place::Kind::Cylinder : Place::Kind::Prism;
                     if (type == "cylinder")
-                        p.section = Section2D::circle(g.positive("radius"), g.integer("segments", 32, 3, 1024));
+                        p.section = Section2D::circle(feature(g, "radius"), g.integer("segments", 32, 3, 1024));
                     else
                     {
                         p.sectionRotation = g.number("rotation", 0.0);
-                        p.section = Section2D::regular(g.integer("sides", 0, 3, 1024), g.positive("circumradius"),
+                        p.section = Section2D::regular(g.integer("sides", 0, 3, 1024), feature(g, "circumradius"),
                                                        p.sectionRotation);
                     }
-                    const double len = g.positive("length");
+                    const double len = feature(g, "length");
                     p.zMin = -len / 2;
                     p.zMax = len / 2;
                     p.shape = p.section->shapeName();
@@ -354,6 +405,15 @@ namespace ompl_semantic
             pl.finish();
         }
 
+        MeshLimits meshLimits;
+        if (top.has("limits"))
+        {
+            MapReader lim(path, top.required("limits"), "limits");
+            meshLimits.maxTriangles = limit(lim, "mesh_triangles", meshLimits.maxTriangles);
+            meshLimits.maxBytes = limit(lim, "mesh_bytes", meshLimits.maxBytes);
+            lim.finish();
+        }
+
         // Default place first.
         Place def;
         def.name = "P1";
@@ -386,7 +446,7 @@ namespace ompl_semantic
             const std::string what = "body '" + b.name + "'";
             b.className = r.name("class");
             b.movable = r.oneOf("mobility", {"fixed", "movable"}, "fixed") == "movable";
-            readGeometry(path, r.required("geometry"), b);
+            readGeometry(path, r.required("geometry"), b, meshLimits);
             if (r.has("pose"))
                 b.pose = readPose(path, r.required("pose"), what);
             // Shape and default elements follow from the parametric geometry.
@@ -418,8 +478,14 @@ namespace ompl_semantic
             const Eigen::AlignedBox3d local = b.mesh.bounds();
             const Eigen::AlignedBox3d world = b.mesh.transformed(b.pose).bounds();
             if ((local.sizes().array() > scene.workspace.sizes().array()).any())
-                throw InputError(b.where, what + ": the body (" + std::to_string(local.sizes().maxCoeff()) +
-                                              " m across) is larger than the workspace; a mesh in millimetres needs 'scale: 0.001'");
+            {
+                std::ostringstream msg;
+                msg << what << ": the body (" << local.sizes().maxCoeff() << " m across) is larger than the workspace ("
+                    << scene.workspace.sizes().maxCoeff() << " m)";
+                if (b.geometryType == "mesh")
+                    msg << "; lengths are in metres: a mesh in millimetres needs 'scale: 0.001'";
+                throw InputError(b.where, msg.str());
+            }
             if (!insideWorkspace(scene.workspace, world))
                 throw InputError(b.where, what + ": the body lies (partly) outside the workspace");
             scene.bodies.push_back(std::move(b));

@@ -1,9 +1,16 @@
 #include "ompl_semantic/environment/YamlReader.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace ompl_semantic
 {
@@ -33,6 +40,84 @@ namespace ompl_semantic
         }
     }  // namespace
 
+    namespace
+    {
+        /** Where the second document starts: its '---' marker, else its first node. */
+        FileLocation secondDocumentLocation(const std::string &path, const std::string &text,
+                                            const std::vector<YAML::Node> &docs)
+        {
+            // Document start markers: "---" at the start of a line, followed by a blank or the end.
+            std::vector<std::pair<int, int>> markers;
+            int line = 1;
+            for (std::size_t i = 0; i < text.size(); ++i)
+            {
+                if ((i == 0 || text[i - 1] == '\n') && text.compare(i, 3, "---") == 0 &&
+                    (i + 3 == text.size() || text[i + 3] == ' ' || text[i + 3] == '\n' || text[i + 3] == '\r' ||
+                     text[i + 3] == '\t'))
+                    markers.emplace_back(line, 1);
+                if (text[i] == '\n')
+                    ++line;
+            }
+            // Every document after the first has a marker; the first may or may not.
+            if (markers.size() >= docs.size() - 1 && markers.size() >= 1)
+            {
+                const auto &m = markers[markers.size() - (docs.size() - 1)];
+                return {path, m.first, m.second};
+            }
+            const YAML::Mark mark = docs[1].Mark();
+            if (!mark.is_null() && mark.line >= 0)
+                return {path, mark.line + 1, mark.column + 1};
+            return {path};
+        }
+
+        /** YAML::LoadAll, guarded: yaml-cpp 0.7's LoadAll never returns, allocating without bound, when a
+            document does not consume its first token, e.g. a stray ',' outside [...] and {...}
+            (jbeder/yaml-cpp#1040, fixed after 0.8; found by fuzzing, test/fuzz/regressions/). The documents
+            are walked with the event parser first: one that starts where the previous one started is a
+            syntax error. */
+        std::vector<YAML::Node> loadAllGuarded(const std::string &text)
+        {
+            struct DocumentStarts : YAML::EventHandler
+            {
+                std::vector<YAML::Mark> starts;
+                void OnDocumentStart(const YAML::Mark &m) override { starts.push_back(m); }
+                void OnDocumentEnd() override {}
+                void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
+                void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
+                void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t, const std::string &) override {}
+                void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                                     YAML::EmitterStyle::value) override {}
+                void OnSequenceEnd() override {}
+                void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
+                                YAML::EmitterStyle::value) override {}
+                void OnMapEnd() override {}
+            };
+            std::istringstream in(text);
+            YAML::Parser parser(in);
+            DocumentStarts h;
+            while (parser.HandleNextDocument(h))
+            {
+                const std::size_t n = h.starts.size();
+                if (n >= 2 && h.starts[n - 1].pos == h.starts[n - 2].pos)
+                {
+                    const YAML::Mark &m = h.starts[n - 1];
+                    const std::size_t pos = m.pos >= 0 ? static_cast<std::size_t>(m.pos) : text.size();
+                    const std::string token = pos < text.size() ? std::string(1, text[pos]) : std::string("end of file");
+                    throw YAML::ParserException(m, "unexpected '" + token + "' (',' separates the entries of [...] and {...})");
+                }
+            }
+            return YAML::LoadAll(text);
+        }
+
+        /** YAML's special floats, which std::stod does not read. */
+        bool isYamlInfinityOrNan(const std::string &s)
+        {
+            static const std::set<std::string> words = {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF",
+                                                        "-.inf", "-.Inf", "-.INF", ".nan", ".NaN", ".NAN"};
+            return words.count(s) > 0;
+        }
+    }  // namespace
+
     FileLocation locationOf(const std::string &file, const YAML::Node &node)
     {
         const YAML::Mark mark = node.Mark();
@@ -54,6 +139,27 @@ namespace ompl_semantic
         std::stringstream buffer;
         buffer << in.rdbuf();
         const std::string text = buffer.str();
+        // A binary file would otherwise be echoed back as a garbled "scene" scalar.
+        {
+            int line = 1, col = 1;
+            for (unsigned char c : text)
+            {
+                if (c == '\n')
+                {
+                    ++line;
+                    col = 1;
+                    continue;
+                }
+                if (c == 0 || (c < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+                {
+                    char hex[8];
+                    std::snprintf(hex, sizeof hex, "0x%02x", c);
+                    throw InputError({path, line, col}, std::string("not a text file: control byte ") + hex +
+                                                            " (a YAML file is UTF-8 text)");
+                }
+                ++col;
+            }
+        }
         // yaml-cpp reports a tab in indentation as a generic error; find it ourselves for a clear message.
         {
             int line = 1;
@@ -77,10 +183,14 @@ namespace ompl_semantic
         }
         try
         {
-            YAML::Node root = YAML::Load(text);
-            if (!root.IsDefined() || root.IsNull())
+            // LoadAll, not Load: Load silently drops every document after the first.
+            const std::vector<YAML::Node> docs = loadAllGuarded(text);
+            if (docs.size() > 1)
+                throw InputError(secondDocumentLocation(path, text, docs),
+                                 "a second YAML document (after '---'): the file must hold exactly one document");
+            if (docs.empty() || !docs.front().IsDefined() || docs.front().IsNull())
                 throw InputError({path}, "file is empty");
-            return root;
+            return docs.front();
         }
         catch (const YAML::Exception &e)
         {
@@ -110,11 +220,43 @@ namespace ompl_semantic
         return entries_.count(key) > 0;
     }
 
+    namespace
+    {
+        std::size_t editDistance(const std::string &a, const std::string &b)
+        {
+            std::vector<std::size_t> row(b.size() + 1);
+            for (std::size_t j = 0; j <= b.size(); ++j)
+                row[j] = j;
+            for (std::size_t i = 1; i <= a.size(); ++i)
+            {
+                std::size_t diag = row[0];
+                row[0] = i;
+                for (std::size_t j = 1; j <= b.size(); ++j)
+                {
+                    const std::size_t up = row[j];
+                    row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+                    diag = up;
+                }
+            }
+            return row[b.size()];
+        }
+    }  // namespace
+
     YAML::Node MapReader::required(const std::string &key)
     {
         auto it = entries_.find(key);
         if (it == entries_.end())
+        {
+            // A typo of the required key is the likelier problem: point at it rather than at the mapping.
+            for (const auto &kv : node_)
+            {
+                const std::string other = kv.first.Scalar();
+                if (!used_.count(other) && key.size() >= 4 && editDistance(other, key) <= 2)
+                    throw InputError(locationOf(file_, kv.first),
+                                     what_ + ": unknown key '" + other + "' (did you mean '" + key + "'?)");
+            }
             throw InputError(location(), what_ + ": missing required key '" + key + "'");
+        }
         used_.insert(key);
         return it->second;
     }
@@ -249,15 +391,19 @@ namespace ompl_semantic
         if (!node.IsScalar())
             throw InputError(locationOf(file, node), what + " must be a number, got " + quoted(node));
         const std::string &s = node.Scalar();
+        if (isYamlInfinityOrNan(s) && node.Tag() != "!")
+            throw InputError(locationOf(file, node), what + " must be finite, got '" + s + "'");
         std::size_t used = 0;
         double v = 0.0;
-        try
+        if (!s.empty() && !std::isspace(static_cast<unsigned char>(s.front())))
         {
-            v = std::stod(s, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
+            char *end = nullptr;
+            errno = 0;
+            v = std::strtod(s.c_str(), &end);
+            used = static_cast<std::size_t>(end - s.c_str());
+            // "1e999": a number, but not a representable one (an underflow to 0 or a denormal is kept).
+            if (used == s.size() && errno == ERANGE && std::isinf(v))
+                throw InputError(locationOf(file, node), what + " must be finite, got '" + s + "'");
         }
         if (used == 0 || used != s.size() || node.Tag() == "!")
             throw InputError(locationOf(file, node), what + " must be a number, got '" + s + "'");

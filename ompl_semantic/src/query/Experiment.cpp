@@ -20,14 +20,29 @@ namespace ompl_semantic
                 p = std::filesystem::path(path).parent_path() / p;
             return p.lexically_normal().string();
         };
-        e.scenePath = resolve(top.name("scene"));
+        {
+            const YAML::Node sn = top.required("scene");
+            e.scenePath = resolve(toName(path, sn, "experiment: 'scene'"));
+            std::error_code ec;
+            if (!std::filesystem::exists(e.scenePath, ec))
+                throw InputError(locationOf(path, sn), "scene file '" + e.scenePath + "' does not exist");
+        }
         if (top.has("knowledge"))
         {
             YAML::Node k = top.required("knowledge");
             if (!k.IsSequence())
                 top.fail(k, "'knowledge' must be a list of knowledge files");
             for (std::size_t i = 0; i < k.size(); ++i)
-                e.knowledge.push_back(resolve(toName(path, k[i], "knowledge file")));
+            {
+                // Checked here, so that the message points at the list entry, not at a file that has no lines.
+                const std::string file = resolve(toName(path, k[i], "knowledge file"));
+                std::error_code ec;
+                if (!std::filesystem::exists(file, ec))
+                    throw InputError(locationOf(path, k[i]), "knowledge file '" + file + "' does not exist");
+                if (!std::filesystem::is_regular_file(file, ec))
+                    throw InputError(locationOf(path, k[i]), "knowledge file '" + file + "' is not a regular file");
+                e.knowledge.push_back(file);
+            }
         }
         const YAML::Node actions = top.required("actions");
         if (!actions.IsSequence() || actions.size() == 0)

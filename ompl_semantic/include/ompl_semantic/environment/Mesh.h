@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -96,10 +97,25 @@ namespace ompl_semantic
     TriangleMesh makeBlockWithHoles(const Eigen::Vector3d &size, const std::vector<HoleCut> &holes);
     ///@}
 
+    /** \brief Size limits of a loaded mesh file, so that a huge or hostile file is refused with a clear
+        message instead of exhausting memory. A scene sets them with its `limits` key. */
+    struct MeshLimits
+    {
+        /** \brief Default of maxTriangles: far above any part the planners handle in reasonable time. */
+        static constexpr std::size_t kDefaultTriangles = 1000000;
+        /** \brief Default of maxBytes (256 MiB). */
+        static constexpr std::size_t kDefaultBytes = std::size_t(256) << 20;
+        std::size_t maxTriangles = kDefaultTriangles;
+        std::size_t maxBytes = kDefaultBytes;
+    };
+
     /** \brief Loads every mesh of a file through assimp (STL, OBJ, PLY, DAE, ...), triangulated, with
-        duplicate vertices joined, scaled by \a scale. \throws InputError naming the file when assimp
-        cannot read it or it holds no triangles. */
-    TriangleMesh loadMeshFile(const std::string &path, double scale = 1.0);
+        duplicate vertices joined, scaled by \a scale. Degenerate triangles (zero area, repeated vertices)
+        are dropped when they are few (at most 10 %); more of them is an error.
+        \throws InputError naming the file when it does not exist, is a directory, is empty, is larger than
+        \a limits, assimp cannot read it, it holds no triangles, a vertex is not finite or more than 10 % of
+        its triangles are degenerate. */
+    TriangleMesh loadMeshFile(const std::string &path, double scale = 1.0, const MeshLimits &limits = {});
 
     /** \brief Writes a mesh through assimp's exporter; \a formatId is assimp's ("stl", "obj", "ply", "collada",
         "gltf2", "glb2"). \throws std::runtime_error on failure. */

@@ -1,0 +1,10 @@
+# corpus case: two planner entries with the same name
+scene: ../../../scenes/pen_penbox/scene.yaml
+actions:
+  - {id: insert_pen, identity: insert, object: pen1, reference: penbox1, constraints: [point_to]}
+campaign:
+  runs: 1
+  time: 0.5
+  planners:
+    - {planner: RRT}
+    - {planner: RRT, params: {range: 0.1}}

@@ -1,0 +1,7 @@
+# corpus case: no planners at all
+scene: ../../../scenes/pen_penbox/scene.yaml
+actions:
+  - {id: insert_pen, identity: insert, object: pen1, reference: penbox1, constraints: [point_to]}
+campaign:
+  runs: 1
+  time: 0.5

@@ -1,0 +1,9 @@
+# corpus case: zero runs
+scene: ../../../scenes/pen_penbox/scene.yaml
+actions:
+  - {id: insert_pen, identity: insert, object: pen1, reference: penbox1, constraints: [point_to]}
+campaign:
+  runs: 0
+  time: 0.5
+  planners:
+    - {strategy: G}

@@ -1,0 +1,9 @@
+# corpus case: a typo in a planner entry key
+scene: ../../../scenes/pen_penbox/scene.yaml
+actions:
+  - {id: insert_pen, identity: insert, object: pen1, reference: penbox1, constraints: [point_to]}
+campaign:
+  runs: 1
+  time: 0.5
+  planners:
+    - {strategy: G, parms: {range: 0.1}}

@@ -1,0 +1,9 @@
+# corpus case: an unknown valid state sampler
+scene: ../../../scenes/pen_penbox/scene.yaml
+actions:
+  - {id: insert_pen, identity: insert, object: pen1, reference: penbox1, constraints: [point_to]}
+campaign:
+  runs: 1
+  time: 0.5
+  planners:
+    - {planner: PRM, valid_state_sampler: brigde_test}

@@ -1,0 +1,3 @@
+# corpus case: a fact that is not ground
+facts:
+  - part(?p)

@@ -1,0 +1,5 @@
+# corpus case: an import that does not exist
+imports:
+  - no_such_rules.yaml
+facts:
+  - a(x)

@@ -1,0 +1,3 @@
+# corpus case: a tab in the indentation of a rule file
+facts:
+	- part(p1)

@@ -1,0 +1,5 @@
+# corpus case: a YAML syntax error in a rule file
+facts:
+  - part(p1)
+  - [unclosed
+rules: []

@@ -1,0 +1,21 @@
+# corpus case: a list where the mesh file name goes
+name: corpus
+units: metres
+workspace: {min: [-0.2, -0.2, 0.0], max: [0.2, 0.2, 0.3]}
+bodies:
+  - name: block
+    class: Block
+    mobility: fixed
+    geometry:
+      type: block
+      size: [0.1, 0.1, 0.05]
+      holes:
+        - {name: h1, section: {shape: circle, radius: 0.01, segments: 16}, at: [0, 0], depth: 0.03}
+    pose: {position: [0, 0, 0.025]}
+  - name: peg
+    class: Peg
+    mobility: movable
+    geometry: {type: mesh, file: [data/cube.obj]}
+    pose: {position: [0.1, 0.1, 0.15]}
+places:
+  - {name: P2, hole: {body: block, hole: h1}}

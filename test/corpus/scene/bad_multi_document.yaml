@@ -1,0 +1,23 @@
+# corpus case: a second YAML document after '---' (it used to be ignored)
+name: corpus
+units: metres
+workspace: {min: [-0.2, -0.2, 0.0], max: [0.2, 0.2, 0.3]}
+bodies:
+  - name: block
+    class: Block
+    mobility: fixed
+    geometry:
+      type: block
+      size: [0.1, 0.1, 0.05]
+      holes:
+        - {name: h1, section: {shape: circle, radius: 0.01, segments: 16}, at: [0, 0], depth: 0.03}
+    pose: {position: [0, 0, 0.025]}
+  - name: peg
+    class: Peg
+    mobility: movable
+    geometry: {type: cylinder, radius: 0.009, length: 0.04}
+    pose: {position: [0.1, 0.1, 0.15]}
+places:
+  - {name: P2, hole: {body: block, hole: h1}}
+---
+name: second
