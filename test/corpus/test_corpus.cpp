@@ -338,6 +338,26 @@ TEST(Corpus, EveryBadInputIsRejectedWithItsLocation)
     EXPECT_GE(total, 80);
 }
 
+// The experiment cases are bad input for `plan` as much as for `query`: same exit status, a location.
+TEST(Corpus, ExperimentCasesAreBadInputForPlan)
+{
+    int n = 0;
+    for (const auto &e : fs::directory_iterator(corpusDir / "knowledge"))
+    {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("exp_", 0) != 0 || e.path().extension() != ".yaml")
+            continue;
+        SCOPED_TRACE(name);
+        ++n;
+        const CliRun r = runCli("plan " + quote(e.path()) + " --time 1", "2>&1 >/dev/null");
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_TRUE(std::regex_search(r.output, std::regex("\\.yaml:[0-9]+:[0-9]+: "))) << r.output;
+        EXPECT_EQ(r.output.find("ompl-semantic: error:"), std::string::npos) << r.output;
+    }
+    std::cout << "plan ran " << n << " experiment cases\n";
+    EXPECT_GE(n, 10);
+}
+
 TEST(Corpus, MissingSceneFileAndDirectory)
 {
     CliRun r = runCli("check /nonexistent/dir/scene.yaml", "2>&1 >/dev/null");

@@ -1,5 +1,5 @@
 // ompl-semantic: the command-line front end. Exit status: 0 success, 1 planning or internal failure,
-// 2 bad input (file, line, column and the problem on stderr).
+// 2 bad input (file, line, column and the problem on stderr; a located Datalog diagnostic is bad input too).
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -8,6 +8,7 @@
 
 #include "Commands.h"
 #include "ompl_semantic/environment/InputError.h"
+#include "ompl_semantic/ontology_rules/Value.h"
 
 int main(int argc, char **argv)
 {
@@ -39,6 +40,16 @@ int main(int argc, char **argv)
     {
         std::cerr << e.what() << "\n";
         return 2;
+    }
+    catch (const ompl_semantic::datalog::DatalogError &e)
+    {
+        // A diagnostic located in a file is bad input (a rule, a fact, the derived-fact limit); one without a
+        // location comes from the program's own host predicates.
+        std::cerr << e.what() << "\n";
+        for (const auto &d : e.diagnostics())
+            if (!d.location.file.empty())
+                return 2;
+        return 1;
     }
     catch (const std::exception &e)
     {
