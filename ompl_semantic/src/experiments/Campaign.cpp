@@ -870,11 +870,9 @@ if len(set(c for c, _, _ in points)) >= 2:
                     s.solved += ok ? 1 : 0;
                     ++s.n;
                     t.push_back(ok ? number(run, "time REAL") : time);
-                    if (!ok)
-                    {
-                        const double over = number(run, "time REAL") - time;
+                    // Overshoot: how far past the limit a run that reached it returned, solved or not.
+                    if (const double over = number(run, "time REAL") - time; over >= 0.0)
                         s.overshoot = std::isnan(s.overshoot) ? over : std::max(s.overshoot, over);
-                    }
                     if (!std::isnan(number(run, "samples INTEGER")))
                         samples.push_back(number(run, "samples INTEGER"));
                     if (!std::isnan(number(run, "collision checks INTEGER")))
@@ -921,7 +919,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                      << (censored(*bestStock) ? "; a lower bound" : "") << ").\n\n";
             body << "| planner | solved | median time (s) | quartiles (s) | x oracle | speed-up over G | speed-up over "
                     "best stock "
-                    "| median samples | median collision checks | median path length | max overshoot of unsolved (ms) "
+                    "| median samples | median collision checks | median path length | max overshoot of the time limit (ms) "
                     "|\n"
                  << "|---|---|---|---|---|---|---|---|---|---|---|\n";
             for (const auto &s : stats)
