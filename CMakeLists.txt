@@ -15,8 +15,19 @@ option(OMPL_SEMANTIC_BUILD_BENCHMARKS "Build the Google Benchmark executables" O
 option(OMPL_SEMANTIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMPL_SEMANTIC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
-if(OMPL_SEMANTIC_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+# Sanitizers and fuzzing (docs/hardening.md). Both instrument every target of the project; the libraries
+# it links (OMPL, FCL, assimp, yaml-cpp, Boost) are the system's, uninstrumented. A UBSan report aborts
+# (no recovery), so that it fails the test.
+set(_ompl_semantic_sanitize_flags -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+if(OMPL_SEMANTIC_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "OMPL_SEMANTIC_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    # Coverage instrumentation everywhere; the fuzz targets alone link libFuzzer (-fsanitize=fuzzer).
+    add_compile_options(-fsanitize=fuzzer-no-link ${_ompl_semantic_sanitize_flags})
+    add_link_options(-fsanitize=address,undefined)
+elseif(OMPL_SEMANTIC_SANITIZE)
+    add_compile_options(${_ompl_semantic_sanitize_flags})
     add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -10,7 +10,8 @@ PACKAGES=(build-essential cmake ninja-build pkg-config
           libompl-dev ompl-demos libfcl-dev libassimp-dev libyaml-cpp-dev libeigen3-dev
           libboost-dev libboost-graph-dev libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
           liboctomap-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-          libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib sqlite3)
+          libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib sqlite3
+          clang-14 libclang-rt-14-dev llvm-14)  # clang, libFuzzer and llvm-symbolizer for scripts/fuzz.sh
 missing=()
 for p in "${PACKAGES[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

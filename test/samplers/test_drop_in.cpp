@@ -60,6 +60,23 @@ namespace
     }
 }
 
+namespace
+{
+    // Generous limits, scaled for instrumented builds (several times slower): these tests check that the
+    // drop-in works in stock planners, not how fast.
+#if defined(__SANITIZE_ADDRESS__)
+    constexpr double kSlowdown = 4.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    constexpr double kSlowdown = 4.0;
+#else
+    constexpr double kSlowdown = 1.0;
+#endif
+#else
+    constexpr double kSlowdown = 1.0;
+#endif
+}  // namespace
+
 TEST(PegInHoleWorld, CheckerIsNarrowAndRejectsMisalignment)
 {
     const peg_in_hole::World w;
@@ -88,12 +105,13 @@ TEST(DropIn, StockRRTConnectSolvesPegInHoleWithTheFunnel)
     setup->getStateSpace()->setStateSamplerAllocator(ss::OrientationFunnelSampler::allocator(world.funnel(), 2024u));
     setup->setPlanner(std::make_shared<og::RRTConnect>(setup->getSpaceInformation()));
 
-    const ob::PlannerStatus status = setup->solve(10.0);
+    const ob::PlannerStatus status = setup->solve(10.0 * kSlowdown);
     ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << status.asString();
     EXPECT_TRUE(pathIsValid(world, setup->getSolutionPath(), 1e-4));
     RecordProperty("solve_time_s", std::to_string(setup->getLastPlanComputationTime()));
     std::cout << "RRTConnect + funnel solved in " << setup->getLastPlanComputationTime() << " s\n";
 }
+
 
 TEST(DropIn, PRMWithTheValidStateSamplerWrapper)
 {
@@ -114,7 +132,7 @@ TEST(DropIn, PRMWithTheValidStateSamplerWrapper)
     setup->getStateSpace()->setStateSamplerAllocator(ss::OrientationFunnelSampler::allocator(funnel, 78u));
     setup->setPlanner(std::make_shared<og::PRM>(si));
 
-    const ob::PlannerStatus status = setup->solve(30.0);
+    const ob::PlannerStatus status = setup->solve(30.0 * kSlowdown);
     std::cout << "PRM + funnel: " << status.asString() << " in " << setup->getLastPlanComputationTime() << " s\n";
     ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << status.asString();
     EXPECT_TRUE(pathIsValid(world, setup->getSolutionPath(), 1e-4));
