@@ -9,7 +9,7 @@
 #   FUZZ_BUILD=0  do not (re)build
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD_DIR="${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
+BUILD_DIR="$(realpath -m "${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}")"
 SECONDS_PER_TARGET="${FUZZ_SECONDS:-60}"
 JOBS="${JOBS:-$(nproc)}"
 CXX_FUZZ="${FUZZ_CXX:-$(command -v clang++-14 || command -v clang++ || true)}"
