@@ -1,4 +1,5 @@
 #include "ompl_semantic/environment/YamlReader.h"
+#include "ompl_semantic/ontology_rules/YamlDocuments.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,7 +11,6 @@
 #include <sstream>
 #include <sys/stat.h>
 
-#include <yaml-cpp/eventhandler.h>
 
 namespace ompl_semantic
 {
@@ -70,44 +70,6 @@ namespace ompl_semantic
             return {path};
         }
 
-        /** YAML::LoadAll, guarded: yaml-cpp 0.7's LoadAll never returns, allocating without bound, when a
-            document does not consume its first token, e.g. a stray ',' outside [...] and {...}
-            (jbeder/yaml-cpp#1040, fixed after 0.8; found by fuzzing, test/fuzz/regressions/). The documents
-            are walked with the event parser first: one that starts where the previous one started is a
-            syntax error. */
-        std::vector<YAML::Node> loadAllGuarded(const std::string &text)
-        {
-            struct DocumentStarts : YAML::EventHandler
-            {
-                std::vector<YAML::Mark> starts;
-                void OnDocumentStart(const YAML::Mark &m) override { starts.push_back(m); }
-                void OnDocumentEnd() override {}
-                void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
-                void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
-                void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t, const std::string &) override {}
-                void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
-                                     YAML::EmitterStyle::value) override {}
-                void OnSequenceEnd() override {}
-                void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
-                                YAML::EmitterStyle::value) override {}
-                void OnMapEnd() override {}
-            };
-            std::istringstream in(text);
-            YAML::Parser parser(in);
-            DocumentStarts h;
-            while (parser.HandleNextDocument(h))
-            {
-                const std::size_t n = h.starts.size();
-                if (n >= 2 && h.starts[n - 1].pos == h.starts[n - 2].pos)
-                {
-                    const YAML::Mark &m = h.starts[n - 1];
-                    const std::size_t pos = m.pos >= 0 ? static_cast<std::size_t>(m.pos) : text.size();
-                    const std::string token = pos < text.size() ? std::string(1, text[pos]) : std::string("end of file");
-                    throw YAML::ParserException(m, "unexpected '" + token + "' (',' separates the entries of [...] and {...})");
-                }
-            }
-            return YAML::LoadAll(text);
-        }
 
         /** YAML's special floats, which std::stod does not read. */
         bool isYamlInfinityOrNan(const std::string &s)
@@ -184,7 +146,7 @@ namespace ompl_semantic
         try
         {
             // LoadAll, not Load: Load silently drops every document after the first.
-            const std::vector<YAML::Node> docs = loadAllGuarded(text);
+            const std::vector<YAML::Node> docs = ompl_semantic::datalog::loadYamlDocuments(text);
             if (docs.size() > 1)
                 throw InputError(secondDocumentLocation(path, text, docs),
                                  "a second YAML document (after '---'): the file must hold exactly one document");
