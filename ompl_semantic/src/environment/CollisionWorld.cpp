@@ -237,6 +237,8 @@ namespace ompl_semantic
     bool SceneValidityChecker::isValid(const ompl::base::State *state) const
     {
         checks_.fetch_add(1, std::memory_order_relaxed);
+        if (abandon_ && abandon_())
+            return false;
         if (!si_->satisfiesBounds(state))
             return false;
         return world_->isValid(stateToPose(state));

@@ -39,14 +39,19 @@ namespace ompl_semantic
     InterruptibleMotionChecks::InterruptibleMotionChecks(const ompl::base::SpaceInformationPtr &si,
                                                          const ompl::base::PlannerTerminationCondition &ptc)
       : validator_(std::dynamic_pointer_cast<ClearanceMotionValidator>(si->getMotionValidator()))
+      , checker_(std::dynamic_pointer_cast<SceneValidityChecker>(si->getStateValidityChecker()))
     {
         if (validator_)
             validator_->setAbandonCondition([&ptc] { return ptc(); });
+        if (checker_)
+            checker_->setAbandonCondition([&ptc] { return ptc(); });
     }
 
     InterruptibleMotionChecks::~InterruptibleMotionChecks()
     {
         if (validator_)
             validator_->setAbandonCondition(nullptr);
+        if (checker_)
+            checker_->setAbandonCondition(nullptr);
     }
 }  // namespace ompl_semantic

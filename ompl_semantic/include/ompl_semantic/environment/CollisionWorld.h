@@ -98,10 +98,15 @@ namespace ompl_semantic
         std::size_t checks() const { return checks_.load(std::memory_order_relaxed); }
         void resetChecks() { checks_ = 0; }
         const CollisionWorld &world() const { return *world_; }
+        /** \brief While set, a check finds every state invalid once \a abandon returns true, which is always
+            safe. A planner sets its termination condition here during solve(): stock samplers that try many
+            states without asking it (PRM's bridge test) then end within the time limit. */
+        void setAbandonCondition(std::function<bool()> abandon) { abandon_ = std::move(abandon); }
 
     private:
         std::shared_ptr<const CollisionWorld> world_;
         mutable std::atomic<std::size_t> checks_{0};
+        std::function<bool()> abandon_;
     };
 
     /** \brief SE(3) state to pose. */

@@ -18,10 +18,12 @@ namespace ompl_semantic
                                                             double timeLimit = 0.0);
 
     class ClearanceMotionValidator;
+    class SceneValidityChecker;
 
-    /** \brief While alive, motion checks of \a si's ClearanceMotionValidator (if it has one) give up once \a ptc
-        is true, reporting the motion invalid: one check of a long motion at a fine resolution could otherwise
-        outlast the time limit. \a ptc must outlive this object. */
+    /** \brief While alive, the checks of \a si's ClearanceMotionValidator and SceneValidityChecker (if it has
+        them) give up once \a ptc is true, reporting the motion or state invalid: one check of a long motion at
+        a fine resolution, or a stock sampler's many tries without asking the condition (PRM's bridge test),
+        could otherwise outlast the time limit. \a ptc must outlive this object. */
     class InterruptibleMotionChecks
     {
     public:
@@ -32,5 +34,6 @@ namespace ompl_semantic
 
     private:
         std::shared_ptr<ClearanceMotionValidator> validator_;
+        std::shared_ptr<SceneValidityChecker> checker_;
     };
 }  // namespace ompl_semantic
