@@ -199,6 +199,16 @@ namespace
         return false;
     }
 
+    /** Starts the campaign \a file into \a out, sends \a signal once 4 of its 6 runs are on disk, and waits. */
+    void signalMidway(const std::string &file, const std::string &out, int signal, int &status)
+    {
+        const pid_t pid = spawnBench({file, "--runs", "3", "--out", out, "--quiet"}, out + ".txt");
+        ASSERT_GT(pid, 0);
+        ASSERT_TRUE(waitForRecords(out, 4, pid)) << readAll(out + ".txt");
+        kill(pid, signal);
+        waitpid(pid, &status, 0);
+    }
+
     /** GTO runs first (fast), then G, which never solves in 1 s at 2 % clearance: a kill lands in a G run. The
         uninterrupted campaign runs once per process; each test checks that it ran. */
     class Resumable : public ::testing::Test
@@ -245,12 +255,8 @@ TEST_F(Resumable, KilledCampaignKeepsItsFinishedRunsAndResumeCompletesIt)
 {
     const std::string out = (scratch() / "bench_killed").string();
     fs::remove_all(out);
-    const pid_t pid = spawnBench({*file_, "--runs", "3", "--out", out, "--quiet"}, out + ".txt");
-    ASSERT_GT(pid, 0);
-    ASSERT_TRUE(waitForRecords(out, 4, pid)) << readAll(out + ".txt");
-    kill(pid, SIGKILL);
     int status = 0;
-    waitpid(pid, &status, 0);
+    ASSERT_NO_FATAL_FAILURE(signalMidway(*file_, out, SIGKILL, status));
     ASSERT_TRUE(WIFSIGNALED(status));
     const std::size_t kept = recordCount(out);
     EXPECT_GE(kept, 4u);
@@ -276,12 +282,8 @@ TEST_F(Resumable, SigtermStopsTheCurrentRunAndKeepsTheFinishedOnes)
 {
     const std::string out = (scratch() / "bench_sigterm").string();
     fs::remove_all(out);
-    const pid_t pid = spawnBench({*file_, "--runs", "3", "--out", out, "--quiet"}, out + ".txt");
-    ASSERT_GT(pid, 0);
-    ASSERT_TRUE(waitForRecords(out, 4, pid)) << readAll(out + ".txt");
-    kill(pid, SIGTERM);
     int status = 0;
-    waitpid(pid, &status, 0);
+    ASSERT_NO_FATAL_FAILURE(signalMidway(*file_, out, SIGTERM, status));
     ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
     const std::string log = readAll(out + ".txt");
     if (WEXITSTATUS(status) == 0)

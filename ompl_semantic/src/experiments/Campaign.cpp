@@ -127,13 +127,6 @@ namespace ompl_semantic
             return s.str();
         }
 
-        /** Benchmark prefixes planner names with "geometric_"; the campaign's names are without it. */
-        std::string plannerName(const std::string &logged)
-        {
-            const std::string prefix = "geometric_";
-            return logged.rfind(prefix, 0) == 0 ? logged.substr(prefix.size()) : logged;
-        }
-
         /** Plots of samples and time per planner, one panel per action, log scale (Figs. 11, 17, 18), and, when the
             actions differ in clearance, median time and success rate against clearance. Each PNG is written under
             a temporary name, then renamed. */

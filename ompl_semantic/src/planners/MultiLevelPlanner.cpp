@@ -153,7 +153,7 @@ namespace ompl_semantic
         try
         {
             const ob::PlannerTerminationCondition stop = withStopRequest(ptc, timeLimit_);
-            InterruptibleMotionChecks interruptible(si_, stop);
+            InterruptibleChecks interruptible(si_, stop);
             status = options_.topological ? solveSteps(stop) : solveDirect(stop);
         }
         catch (...)

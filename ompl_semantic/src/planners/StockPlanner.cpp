@@ -66,7 +66,7 @@ namespace ompl_semantic
         {
             inner_->clear();  // drops samplers allocated before ours were installed
             const ob::PlannerTerminationCondition stop = withStopRequest(ptc, timeLimit_);
-            InterruptibleMotionChecks interruptible(si_, stop);
+            InterruptibleChecks interruptible(si_, stop);
             status = inner_->solve(stop);
         }
         catch (...)

@@ -36,7 +36,7 @@ namespace ompl_semantic
         return ompl::base::plannerOrTerminationCondition(ptc, stop);
     }
 
-    InterruptibleMotionChecks::InterruptibleMotionChecks(const ompl::base::SpaceInformationPtr &si,
+    InterruptibleChecks::InterruptibleChecks(const ompl::base::SpaceInformationPtr &si,
                                                          const ompl::base::PlannerTerminationCondition &ptc)
       : validator_(std::dynamic_pointer_cast<ClearanceMotionValidator>(si->getMotionValidator()))
       , checker_(std::dynamic_pointer_cast<SceneValidityChecker>(si->getStateValidityChecker()))
@@ -47,7 +47,7 @@ namespace ompl_semantic
             checker_->setAbandonCondition([&ptc] { return ptc(); });
     }
 
-    InterruptibleMotionChecks::~InterruptibleMotionChecks()
+    InterruptibleChecks::~InterruptibleChecks()
     {
         if (validator_)
             validator_->setAbandonCondition(nullptr);

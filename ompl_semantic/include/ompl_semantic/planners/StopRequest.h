@@ -24,13 +24,13 @@ namespace ompl_semantic
         them) give up once \a ptc is true, reporting the motion or state invalid: one check of a long motion at
         a fine resolution, or a stock sampler's many tries without asking the condition (PRM's bridge test),
         could otherwise outlast the time limit. \a ptc must outlive this object. */
-    class InterruptibleMotionChecks
+    class InterruptibleChecks
     {
     public:
-        InterruptibleMotionChecks(const ompl::base::SpaceInformationPtr &si, const ompl::base::PlannerTerminationCondition &ptc);
-        ~InterruptibleMotionChecks();
-        InterruptibleMotionChecks(const InterruptibleMotionChecks &) = delete;
-        InterruptibleMotionChecks &operator=(const InterruptibleMotionChecks &) = delete;
+        InterruptibleChecks(const ompl::base::SpaceInformationPtr &si, const ompl::base::PlannerTerminationCondition &ptc);
+        ~InterruptibleChecks();
+        InterruptibleChecks(const InterruptibleChecks &) = delete;
+        InterruptibleChecks &operator=(const InterruptibleChecks &) = delete;
 
     private:
         std::shared_ptr<ClearanceMotionValidator> validator_;
