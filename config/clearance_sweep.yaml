@@ -25,6 +25,5 @@ campaign:
     - {planner: RRT}
     - {planner: RRTConnect}
     - {planner: KPIECE1}
-    # BITstar is left out for the reason given in config/shape_sorter.yaml (OMPL 1.5.2's informed sampler
-    # can loop without checking the time limit).
+    - {planner: BITstar}  # with a bounded informed sampler, see config/pen_penbox.yaml
     - {name: PRM_bridge, planner: PRM, valid_state_sampler: bridge_test}

@@ -17,7 +17,7 @@ campaign:
     - {planner: RRT}
     - {planner: RRTConnect}
     - {planner: KPIECE1}
-    # BITstar is left out: in OMPL 1.5.2 on this SE(3) problem its informed sampler loops without checking
-    # the time limit (seen in gdb: PathLengthDirectInfSampler::sampleUniform), which stalls the campaign.
-    # Add it with --only or a line "- {planner: BITstar}" to see it.
+    # BIT* runs with ompl_semantic::BoundedInformedPathLength as its objective (planners/OmplQuirks.h): OMPL
+    # 1.5.2's informed sampler on SE(3) can otherwise loop for good in BIT*'s first batch.
+    - {planner: BITstar}
     - {name: PRM_bridge, planner: PRM, valid_state_sampler: bridge_test}

@@ -1,14 +1,20 @@
 // The query constructor and the strategy planners on the paper's scenes.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
+#include "ompl_semantic/planners/OmplQuirks.h"
+#include "ompl_semantic/planners/PlannerRegistry.h"
+#include "ompl_semantic/planners/StockPlanner.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 
 using namespace ompl_semantic;
@@ -192,4 +198,39 @@ TEST(Strategies, EveryStrategyRunsInsideOmplBenchmark)
     }
     // GTO solves the cuboid in its hole.
     EXPECT_EQ(results.planners.back().runs[0].at("solved BOOLEAN"), "1");
+}
+
+// OMPL 1.5.2's BIT* on SE(3) used to stay in its first batch for good (informed sampler without a bound on its
+// draws, and validity checks that give up at the limit under a planner that draws until it has enough valid
+// states). A liveness check, not a speed test: the bound is 40 times the limit.
+TEST(StockPlanners, BitStarReturnsAfterItsLimitOnThePen)
+{
+    Fixture f("config/pen_penbox_plan.yaml");
+    auto [si, q] = f.query(0);
+    ASSERT_FALSE(q->hasOptimizationObjective());
+    auto planner = std::make_shared<StockPlanner>(si, "BITstar", std::make_shared<ompl::geometric::BITstar>(si));
+    planner->setTimeLimit(0.5);
+    planner->setProblemDefinition(q);
+    planner->setup();
+    EXPECT_TRUE(std::dynamic_pointer_cast<BoundedInformedPathLength>(q->getOptimizationObjective()))
+        << "BIT* got an objective with OMPL's unbounded informed sampler";
+    const auto t0 = std::chrono::steady_clock::now();
+    planner->solve(ob::timedPlannerTerminationCondition(0.5));
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    EXPECT_TRUE(data.properties.count("samples INTEGER"));
+}
+
+TEST(StockPlanners, OnlyBitStarIsTreatedAsDrawingUntilValid)
+{
+    Fixture f("config/pen_penbox_plan.yaml");
+    auto [si, q] = f.query(0);
+    EXPECT_TRUE(drawsUntilValid(ompl::geometric::BITstar(si)));
+    EXPECT_FALSE(drawsUntilValid(*allocatePlanner("RRTConnect", si)));
+    // An objective the caller chose is kept.
+    auto own = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    q->setOptimizationObjective(own);
+    prepareForOmpl152(ompl::geometric::BITstar(si), q);
+    EXPECT_EQ(q->getOptimizationObjective(), own);
 }

@@ -17,7 +17,6 @@
 #include <optional>
 
 #include <nlohmann/json.hpp>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -28,6 +27,7 @@
 #include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
+#include "ompl_semantic/planners/OmplQuirks.h"
 #include "ompl_semantic/planners/StockPlanner.h"
 #include "ompl_semantic/planners/StopRequest.h"
 #include "ompl_semantic/query/QueryConstructor.h"
@@ -621,10 +621,9 @@ if len(set(c for c, _, _ in points)) >= 2:
             reseed(seed);
             PathPlanningQueryPtr query = ppqc.construct(action, si, seed);
             // An explicit objective whose first solution satisfies it: BIT* would otherwise install one with
-            // threshold 0 on the shared problem and make every later planner run to the limit.
-            auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-            objective->setCostThreshold(objective->infiniteCost());
-            query->setOptimizationObjective(objective);
+            // threshold 0 on the shared problem and make every later planner run to the limit. Its informed
+            // sampler is bounded (see BoundedInformedPathLength: OMPL 1.5.2's BIT* loops forever without it).
+            query->setOptimizationObjective(std::make_shared<BoundedInformedPathLength>(si));
             QuerySetup setup(si, query);
             ompl::tools::Benchmark bench(setup, action.id);
             ob::PlannerPtr planner = makePlanner(p, si, env);

@@ -13,6 +13,7 @@
 
 #include "ompl_semantic/environment/CollisionWorld.h"
 #include "ompl_semantic/planners/CountingSampler.h"
+#include "ompl_semantic/planners/OmplQuirks.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/samplers/KeyConfigurationSampler.h"
 #include "ompl_semantic/samplers/OrientationFunnelSampler.h"
@@ -153,7 +154,7 @@ namespace ompl_semantic
         try
         {
             const ob::PlannerTerminationCondition stop = withStopRequest(ptc, timeLimit_);
-            InterruptibleChecks interruptible(si_, stop);
+            InterruptibleChecks interruptible(si_, stop, !drawsUntilValid(*makeInner()));
             status = options_.topological ? solveSteps(stop) : solveDirect(stop);
         }
         catch (...)
@@ -220,6 +221,7 @@ namespace ompl_semantic
                 return std::make_shared<CountingSampler>(s, s->allocDefaultStateSampler(), counter);
             });
         ob::PlannerPtr inner = makeInner();
+        prepareForOmpl152(*inner, pdef_);
         inner->setProblemDefinition(pdef_);
         inner->setup();
         const auto t = std::chrono::steady_clock::now();
@@ -399,6 +401,7 @@ namespace ompl_semantic
             sub->addStartState(current.get());
             sub->setGoal(goal);
             ob::PlannerPtr inner = makeInner();
+            prepareForOmpl152(*inner, sub);
             inner->setProblemDefinition(sub);
             inner->setup();
             const ob::PlannerStatus status = inner->solve(ptc);

@@ -9,6 +9,7 @@
 
 #include "ompl_semantic/environment/CollisionWorld.h"
 #include "ompl_semantic/planners/CountingSampler.h"
+#include "ompl_semantic/planners/OmplQuirks.h"
 
 namespace ompl_semantic
 {
@@ -25,6 +26,7 @@ namespace ompl_semantic
     void StockPlanner::setup()
     {
         ob::Planner::setup();
+        prepareForOmpl152(*inner_, pdef_);
         inner_->setProblemDefinition(pdef_);
         if (!inner_->isSetup())
             inner_->setup();
@@ -41,7 +43,10 @@ namespace ompl_semantic
     {
         checkValidity();
         if (inner_->getProblemDefinition() != pdef_)
+        {
+            prepareForOmpl152(*inner_, pdef_);
             inner_->setProblemDefinition(pdef_);
+        }
         auto count = std::make_shared<std::uint64_t>(0);
         const ob::StateSpacePtr space = si_->getStateSpace();
         space->setStateSamplerAllocator([count](const ob::StateSpace *s) -> ob::StateSamplerPtr {
@@ -65,8 +70,9 @@ namespace ompl_semantic
         try
         {
             inner_->clear();  // drops samplers allocated before ours were installed
+            inner_->setup();  // and BIT* allocates its informed sampler (over ours) in setup(), not in solve()
             const ob::PlannerTerminationCondition stop = withStopRequest(ptc, timeLimit_);
-            InterruptibleChecks interruptible(si_, stop);
+            InterruptibleChecks interruptible(si_, stop, !drawsUntilValid(*inner_));
             status = inner_->solve(stop);
         }
         catch (...)
@@ -77,7 +83,14 @@ namespace ompl_semantic
         }
         space->clearStateSamplerAllocator();
         si_->clearValidStateSamplerAllocator();
-        properties_["samples INTEGER"] = std::to_string(*count);
+        std::string samples = std::to_string(*count);
+        // BIT*'s informed sampler draws through allocDefaultStateSampler(), past the counting allocator; BIT*
+        // checks every state it draws once, and counts those checks itself.
+        const auto &progress = inner_->getPlannerProgressProperties();
+        const auto drawn = progress.find("state collision checks INTEGER");
+        if (drawsUntilValid(*inner_) && drawn != progress.end())
+            samples = drawn->second();
+        properties_["samples INTEGER"] = samples;
         properties_["collision checks INTEGER"] = std::to_string(checker ? checker->checks() - checks0 : 0);
         return status;
     }

@@ -37,9 +37,10 @@ namespace ompl_semantic
     }
 
     InterruptibleChecks::InterruptibleChecks(const ompl::base::SpaceInformationPtr &si,
-                                                         const ompl::base::PlannerTerminationCondition &ptc)
+                                             const ompl::base::PlannerTerminationCondition &ptc, bool validityChecks)
       : validator_(std::dynamic_pointer_cast<ClearanceMotionValidator>(si->getMotionValidator()))
-      , checker_(std::dynamic_pointer_cast<SceneValidityChecker>(si->getStateValidityChecker()))
+      , checker_(validityChecks ? std::dynamic_pointer_cast<SceneValidityChecker>(si->getStateValidityChecker())
+                                : nullptr)
     {
         if (validator_)
             validator_->setAbandonCondition([&ptc] { return ptc(); });

@@ -23,11 +23,14 @@ namespace ompl_semantic
     /** \brief While alive, the checks of \a si's ClearanceMotionValidator and SceneValidityChecker (if it has
         them) give up once \a ptc is true, reporting the motion or state invalid: one check of a long motion at
         a fine resolution, or a stock sampler's many tries without asking the condition (PRM's bridge test),
-        could otherwise outlast the time limit. \a ptc must outlive this object. */
+        could otherwise outlast the time limit. With \a validityChecks false only motion checks give up, for a
+        planner that draws until it holds enough valid states (drawsUntilValid() in OmplQuirks.h). \a ptc must
+        outlive this object. */
     class InterruptibleChecks
     {
     public:
-        InterruptibleChecks(const ompl::base::SpaceInformationPtr &si, const ompl::base::PlannerTerminationCondition &ptc);
+        InterruptibleChecks(const ompl::base::SpaceInformationPtr &si, const ompl::base::PlannerTerminationCondition &ptc,
+                            bool validityChecks = true);
         ~InterruptibleChecks();
         InterruptibleChecks(const InterruptibleChecks &) = delete;
         InterruptibleChecks &operator=(const InterruptibleChecks &) = delete;
