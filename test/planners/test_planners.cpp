@@ -197,7 +197,12 @@ TEST(Strategies, EveryStrategyRunsInsideOmplBenchmark)
         EXPECT_TRUE(p.runs[0].count("collision checks INTEGER")) << p.name;
     }
     // GTO solves the cuboid in its hole.
-    EXPECT_EQ(results.planners.back().runs[0].at("solved BOOLEAN"), "1");
+    const auto &gto = results.planners.back().runs[0];
+    EXPECT_EQ(gto.at("solved BOOLEAN"), "1");
+    // Its samples include the key configurations it drew, even when no tree was grown.
+    ASSERT_TRUE(gto.count("key configuration 1 tries INTEGER"));
+    EXPECT_GE(std::stoull(gto.at("samples INTEGER")), std::stoull(gto.at("key configuration 1 tries INTEGER")));
+    EXPECT_GE(std::stoull(gto.at("key configuration 1 tries INTEGER")), 1u);
 }
 
 // OMPL 1.5.2's BIT* on SE(3) used to stay in its first batch for good (informed sampler without a bound on its

@@ -322,6 +322,9 @@ namespace ompl_semantic
                     }
                 }
                 properties_["key configuration " + std::to_string(i + 1) + " found BOOLEAN"] = found ? "1" : "0";
+                // Each try is a configuration drawn (and checked): it counts as a sample, as the tree's do.
+                properties_["key configuration " + std::to_string(i + 1) + " tries INTEGER"] = std::to_string(tries);
+                *samples_ += tries;
                 if (!found)
                 {
                     properties_["failed step INTEGER"] = std::to_string(i + 1);
