@@ -70,7 +70,7 @@ namespace ompl_semantic
         try
         {
             inner_->clear();  // drops samplers allocated before ours were installed
-            inner_->setup();  // and BIT* allocates its informed sampler (over ours) in setup(), not in solve()
+            inner_->setup();  // clear() resets what setup() made (BIT*'s graph: "recalculated on setup")
             const ob::PlannerTerminationCondition stop = withStopRequest(ptc, timeLimit_);
             InterruptibleChecks interruptible(si_, stop, !drawsUntilValid(*inner_));
             status = inner_->solve(stop);
