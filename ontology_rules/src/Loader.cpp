@@ -759,10 +759,6 @@ namespace ompl_semantic::datalog
         importStack.pop_back();
     }
 
-    namespace
-    {
-    }  // namespace
-
     void KnowledgeBase::Impl::loadText(const std::string &text, const std::string &name, const std::string &dir)
     {
         YAML::Node root;

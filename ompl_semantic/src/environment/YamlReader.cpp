@@ -11,7 +11,6 @@
 #include <sstream>
 #include <sys/stat.h>
 
-
 namespace ompl_semantic
 {
     namespace
@@ -69,7 +68,6 @@ namespace ompl_semantic
                 return {path, mark.line + 1, mark.column + 1};
             return {path};
         }
-
 
         /** YAML's special floats, which std::stod does not read. */
         bool isYamlInfinityOrNan(const std::string &s)

@@ -26,8 +26,8 @@
 
 #include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
-#include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/planners/OmplQuirks.h"
+#include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/planners/StockPlanner.h"
 #include "ompl_semantic/planners/StopRequest.h"
 #include "ompl_semantic/query/QueryConstructor.h"
