@@ -15,6 +15,7 @@
 #include "ompl_semantic/planners/CountingSampler.h"
 #include "ompl_semantic/planners/OmplQuirks.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
+#include "ompl_semantic/query/QueryFunnel.h"
 #include "ompl_semantic/samplers/KeyConfigurationSampler.h"
 #include "ompl_semantic/samplers/OrientationFunnelSampler.h"
 #include "ompl_semantic/samplers/RegionSampler.h"
@@ -171,33 +172,19 @@ namespace ompl_semantic
         return status;
     }
 
-    Eigen::Vector3d MultiLevelPlanner::goalPosition(const PathPlanningQuery &q) const
-    {
-        const InsertionRegion &r = q.region;
-        return r.pose(0.5 * (r.minDepth + r.maxDepth), r.orientation.targetRotations().front()).translation();
-    }
-
     samplers::FunnelSpec MultiLevelPlanner::funnelSpec(const PathPlanningQuery &q) const
     {
-        const double bodyRadius = std::max(env_->scene().body(q.object)->mesh.radius(), 1e-3);
-        const double clearance = std::max(q.clearance, 1e-5);
-        samplers::FunnelSpec spec;
-        spec.goalPosition = goalPosition(q);
-        spec.orientation = q.region.orientation;
-        spec.radius = funnelRadius_ > 0 ? funnelRadius_ : 4.0 * bodyRadius;
-        spec.angleAtRadius = angleAtRadius_;
-        spec.profile = profile_ == "quadratic"     ? samplers::FunnelSpec::Profile::Quadratic
-                       : profile_ == "exponential" ? samplers::FunnelSpec::Profile::Exponential
-                                                   : samplers::FunnelSpec::Profile::Linear;
-        // At the goal no point of the body may swing by more than half the clearance.
-        spec.angleAtGoal = angleAtGoal_ > 0 ? angleAtGoal_ : 0.5 * clearance / bodyRadius;
-        spec.uniformProbability = uniformProbability_;
-        spec.approachAxis = q.region.into;
-        spec.approachLength = spec.radius;
-        spec.axisProbability = axisProbability_;
-        spec.axisRadialFloor = 0.3 * clearance;
-        spec.axisRadialSlope = axisSlope_;
-        return spec;
+        FunnelOptions o;
+        o.radius = funnelRadius_;
+        o.angleAtRadius = angleAtRadius_;
+        o.angleAtGoal = angleAtGoal_;
+        o.profile = profile_ == "quadratic"     ? samplers::FunnelSpec::Profile::Quadratic
+                    : profile_ == "exponential" ? samplers::FunnelSpec::Profile::Exponential
+                                                : samplers::FunnelSpec::Profile::Linear;
+        o.axisProbability = axisProbability_;
+        o.axisSlope = axisSlope_;
+        o.uniformProbability = uniformProbability_;
+        return funnelSpecFor(q, *env_, o);
     }
 
     ob::PlannerStatus MultiLevelPlanner::solveDirect(const ob::PlannerTerminationCondition &ptc)

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
-#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_semantic/environment/Environment.h"
 #include "ompl_semantic/query/PathPlanningQuery.h"
+#include "ompl_semantic/setup/QuerySetup.h"
 #include "ompl_semantic/samplers/FunnelSpec.h"
 
 namespace ompl_semantic
@@ -88,8 +88,6 @@ namespace ompl_semantic
         ompl::base::PlannerStatus solveDirect(const ompl::base::PlannerTerminationCondition &ptc);
         ompl::base::PlannerStatus solveSteps(const ompl::base::PlannerTerminationCondition &ptc);
         ompl::base::PlannerPtr makeInner() const;
-        /** The object's origin at the middle of the goal region. */
-        Eigen::Vector3d goalPosition(const PathPlanningQuery &q) const;
         /** The funnel (orientation schedule and approach-axis bias) towards the query's goal region. */
         samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q) const;
         double placeCost(int place) const;
@@ -99,7 +97,7 @@ namespace ompl_semantic
         std::string inner_ = "RRT";
         double range_ = 0.0;
         double goalBias_ = 0.05;
-        double funnelRadius_ = 0.0;  ///< 0: twice the body's length
+        double funnelRadius_ = 0.0;  ///< 0: four times the body's radius (funnelSpecFor)
         double angleAtRadius_ = 1.5707963267948966;
         double angleAtGoal_ = 0.0;   ///< 0: derived from the clearance
         double axisProbability_ = 0.6;
@@ -112,17 +110,6 @@ namespace ompl_semantic
         std::map<std::string, std::string> properties_;
         std::vector<std::string> stepReports_;
         std::shared_ptr<std::uint64_t> samples_;
-    };
-
-    /** \brief A SimpleSetup whose problem definition is a PathPlanningQuery, so that ompl::tools::Benchmark can
-        run the strategies (and stock planners) on it: OMPL 1.5.2's SimpleSetup has no setter for it. */
-    class QuerySetup : public ompl::geometric::SimpleSetup
-    {
-    public:
-        QuerySetup(const ompl::base::SpaceInformationPtr &si, PathPlanningQueryPtr query) : ompl::geometric::SimpleSetup(si)
-        {
-            pdef_ = std::move(query);
-        }
     };
 
     /** \brief Allocates one of the strategies by name: G, GT, GTS, GO, GTO. \throws std::invalid_argument. */

@@ -1,0 +1,22 @@
+# cmake -P script: every README block marked `<!-- example: PATH -->` must be, between its ```cpp fences,
+# exactly the file PATH of the source tree, and every file of the examples folder must be shown.
+foreach(var SOURCE_DIR)
+    if(NOT DEFINED ${var})
+        message(FATAL_ERROR "readme_examples.cmake: ${var} is not set")
+    endif()
+endforeach()
+file(READ ${SOURCE_DIR}/README.md readme)
+file(GLOB examples RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/ompl_semantic/examples/*.cpp)
+if(NOT examples)
+    message(FATAL_ERROR "no examples in ${SOURCE_DIR}/ompl_semantic/examples")
+endif()
+foreach(example ${examples})
+    file(READ ${SOURCE_DIR}/${example} code)
+    string(FIND "${readme}" "<!-- example: ${example} -->\n```cpp\n${code}```\n" at)
+    if(at EQUAL -1)
+        message(FATAL_ERROR "README.md does not show ${example} exactly (a block marked "
+                            "'<!-- example: ${example} -->' with the file's text between ```cpp fences)")
+    endif()
+endforeach()
+list(LENGTH examples n)
+message(STATUS "README shows the ${n} examples exactly")

@@ -1,0 +1,1 @@
+ompl_semantic_add_test(setup_test_query_setup test_query_setup.cpp ompl_semantic::ompl_semantic)
