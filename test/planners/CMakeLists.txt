@@ -2,3 +2,4 @@ ompl_semantic_add_test(planners_test_planners test_planners.cpp ompl_semantic::o
 ompl_semantic_add_test(planners_test_plan_cli test_plan_cli.cpp ompl_semantic::ompl_semantic)
 target_compile_definitions(planners_test_plan_cli PRIVATE OMPL_SEMANTIC_CLI="$<TARGET_FILE:ompl-semantic>")
 add_dependencies(planners_test_plan_cli ompl-semantic)
+ompl_semantic_add_test(planners_test_sections test_sections.cpp ompl_semantic::ompl_semantic)

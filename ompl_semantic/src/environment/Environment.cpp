@@ -42,15 +42,23 @@ namespace ompl_semantic
                 c.sameShape = b.shape == p.shape;
                 c.width = b.section->minWidth();
                 // Compare the sections in the hole's frame: the body's section as seen when its pointing
-                // direction is against the opening (a pointing direction of +z mirrors the section).
+                // direction is against the opening (a pointing direction of +z mirrors the section), each
+                // turned so that its symmetric vector is the x axis. The best roll is then the angle between
+                // the two symmetric vectors, which is how insertedPose() and the query's goal use it; the
+                // hole's section is stored with its rotation applied, and comparing it as stored counted that
+                // rotation twice (a 12-gon hole rotated by 10 degrees was entered 20 degrees off).
                 Section2D inner = *b.section;
+                const Eigen::Vector3d sym = b.elements.symmetricVector.value_or(Eigen::Vector3d::UnitX());
+                double bodyAngle = std::atan2(sym.y(), sym.x());
                 if (b.elements.pointingDirection && b.elements.pointingDirection->z() > 0)
                 {
                     for (auto &v : inner.vertices)
                         v.y() = -v.y();
                     std::reverse(inner.vertices.begin(), inner.vertices.end());  // keep it counter-clockwise
+                    bodyAngle = -bodyAngle;
                 }
-                c.section = sectionClearance(inner, *p.section, &c.roll);
+                inner = inner.rotated(-bodyAngle);
+                c.section = sectionClearance(inner, p.section->rotated(-p.sectionRotation), &c.roll);
                 if (c.section > 0.0 && b.elements.pointingDirection && b.elements.symmetricVector)
                 {
                     const double depth = std::min(b.length, p.zMax - p.zMin) * 0.5;
