@@ -24,7 +24,9 @@ relations:
   - "annotated_complexity(place: id, complexity: id)"  # free | narrow, when the scene says so
   - "has_congestion(place: id, congestion: id)"
   # geometric facts computed by the environment
-  - "radial_clearance(object: id, place: id, clearance: number)"  # metres, negative = does not fit
+  - "radial_clearance(object: id, place: id, clearance: number)"  # metres, negative = does not fit; same shape only
+  - "section_clearance(object: id, place: id, clearance: number)" # the same for any shapes: the object's section in the hole's, best roll
+  - "through_hole(place: id)"                                      # a hole open at both ends
 
 classes:
   RigidBody:

@@ -10,6 +10,9 @@ doc: >
                                                own element (pointing_direction | symmetric_vector),
                                                which the planner rotates; ?v the world vec3 target
     against(?a, ?e, ?v), same_direction(?a, ?e, ?v)   the same, one predicate per relation
+    passage_place(?a, ?p)                      a through hole the object fits through (not the goal): if the
+                                               planner's topological path crosses it, the object crosses aligned
+    passage_constraint(?a, ?p, ?rel, ?e, ?v)   the geometric constraints of crossing passage ?p, as above
     complexity(?p, free | narrow)              annotated_complexity wins over the inferred value
 imports:
   - envon.yaml
@@ -24,6 +27,8 @@ relations:
   - "object_element(action: id, element: id, current: vec3)"
   - "rejected_hole(action: id, place: id, reason: id)"
   - "min_clearance(place: id, metres: number)"
+  - "passage_place(action: id, place: id)"
+  - "passage_constraint(action: id, place: id, relation: id, element: id, target: vec3)"
 
 facts:
   - narrow_clearance_threshold(0.005)   # a place is narrow when the best-fitting body has < 5 mm radial clearance
@@ -89,6 +94,25 @@ rules:
     rule: >-
       geometric_constraint(?a, same_direction, symmetric_vector, ?w) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
       constraint_place(?a, ?o, ?p), has_shape(?o, ?s), has_shape(?p, ?s),
+      has_symmetric_vector(?o, _), has_symmetric_vector(?p, ?w).
+  # ---- passages: a place the object must pass through constrains it as the goal does ----
+  - id: passage_place
+    doc: a through hole, other than the goal place, whose section the object's section fits at some roll
+    rule: >-
+      passage_place(?a, ?p) :- action_identity(?a, insert), manipulated_object(?a, ?o), through_hole(?p),
+      section_clearance(?o, ?p, ?c), ?c > 0, not goal_place(?a, ?p).
+  - id: passage_against
+    doc: >-
+      crossing a hole is a motion along its axis: the object's pointing direction against the opening it enters
+      (the opening direction points out of the top opening; entering through the bottom one, the planner reverses it)
+    rule: >-
+      passage_constraint(?a, ?p, against, pointing_direction, ?v) :- passage_place(?a, ?p),
+      manipulated_object(?a, ?o), has_pointing_direction(?o, _), has_opening_direction(?p, ?v).
+  - id: passage_same_direction
+    doc: a passage of the object's own shape also fixes the roll, as ShapeAligned does for the goal
+    rule: >-
+      passage_constraint(?a, ?p, same_direction, symmetric_vector, ?w) :- passage_place(?a, ?p),
+      manipulated_object(?a, ?o), has_shape(?o, ?s), has_shape(?p, ?s),
       has_symmetric_vector(?o, _), has_symmetric_vector(?p, ?w).
   - against(?a, ?e, ?v) :- geometric_constraint(?a, against, ?e, ?v).
   - same_direction(?a, ?e, ?v) :- geometric_constraint(?a, same_direction, ?e, ?v).

@@ -2,6 +2,8 @@
 #include "ompl_semantic/planners/StopRequest.h"
 
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +32,20 @@ namespace ompl_semantic
         double seconds(std::chrono::steady_clock::time_point since)
         {
             return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+        }
+
+        /** Why an inner planner's step failed, in words a user can act on. */
+        std::string innerFailure(const std::string &inner, ob::PlannerStatus status, bool outOfTime)
+        {
+            if (outOfTime || status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+                return "the inner planner " + inner + " ran out of time" +
+                       (status == ob::PlannerStatus::APPROXIMATE_SOLUTION ? " (approximate solution only)" : "");
+            return "the inner planner " + inner + " returned " + status.asString();
+        }
+
+        unsigned attemptsOrUnlimited(unsigned attempts)
+        {
+            return attempts == 0 ? std::numeric_limits<unsigned>::max() : attempts;
         }
     }  // namespace
 
@@ -87,7 +103,7 @@ namespace ompl_semantic
                                  "1.:1.:1000.");
         if (options_.topological)
             declareParam<unsigned>("key_attempts", this, &MultiLevelPlanner::setKeyAttempts,
-                                   &MultiLevelPlanner::getKeyAttempts, "1:1:100000");
+                                   &MultiLevelPlanner::getKeyAttempts, "0:1:100000");
     }
 
     MultiLevelPlanner::~MultiLevelPlanner() = default;
@@ -215,8 +231,54 @@ namespace ompl_semantic
         ob::PlannerStatus status = inner->solve(ptc);
         properties_["topological steps INTEGER"] = "1";
         properties_["step 1 time REAL"] = std::to_string(seconds(t));
-        stepReports_.push_back(std::string("step 1: ") + (status ? "solved" : "failed") + " with " + inner_);
+        properties_["inner planner steps INTEGER"] = "1";
+        stepReports_.push_back(status == ob::PlannerStatus::EXACT_SOLUTION
+                                   ? "step 1: solved with " + inner_
+                                   : "step 1: not solved: " + innerFailure(inner_, status, ptc));
         return status;
+    }
+
+    bool MultiLevelPlanner::alignedKey(const InsertionRegion &entry, double clearance,
+                                       const ob::PlannerTerminationCondition &ptc, ob::State *key, std::uint64_t &tries)
+    {
+        // Aligned as the constraints say, with the leading point just outside the opening.
+        const double margin = std::max(2.0 * clearance, 1e-3);
+        samplers::BorderSpec spec;
+        spec.center = entry.pose(-margin, entry.orientation.targetRotations().front()).translation();
+        spec.normal = entry.into;
+        spec.radius = 0.25 * clearance;
+        samplers::KeySearchParams kp;
+        kp.normalStep = margin;
+        kp.normalSteps = 3;
+        kp.inPlaneStep = 0.2 * clearance;
+        kp.inPlaneSteps = 1;
+        samplers::KeyConfigurationSampler keys(si_, spec, entry.orientation, kp);
+        keys.setLocalSeed(static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30)));
+        const bool found = keys.sample(key, ptc, attemptsOrUnlimited(keyAttempts_));
+        tries = keys.attempts();
+        return found;
+    }
+
+    bool MultiLevelPlanner::randomKey(const Border &bd, const ob::PlannerTerminationCondition &ptc, ob::State *key,
+                                      std::uint64_t &tries)
+    {
+        // No orientation knowledge: any collision-free configuration with its origin on the border.
+        const Eigen::Vector3d u = bd.normal.unitOrthogonal(), v = bd.normal.cross(u);
+        const unsigned attempts = attemptsOrUnlimited(keyAttempts_);
+        for (tries = 0; tries < attempts && !ptc;)
+        {
+            ++tries;
+            const double r = bd.extent * std::sqrt(rng_.uniform01()), a = rng_.uniformReal(-M_PI, M_PI);
+            Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+            pose.translation() = bd.center + r * (std::cos(a) * u + std::sin(a) * v);
+            double qd[4];
+            rng_.quaternion(qd);
+            pose.linear() = Eigen::Quaterniond(qd[3], qd[0], qd[1], qd[2]).normalized().toRotationMatrix();
+            poseToState(pose, key);
+            if (si_->isValid(key))
+                return true;
+        }
+        return false;
     }
 
     ob::PlannerStatus MultiLevelPlanner::solveSteps(const ob::PlannerTerminationCondition &ptc)
@@ -229,7 +291,6 @@ namespace ompl_semantic
         const ob::StateSpacePtr space = si_->getStateSpace();
         auto counter = samples_;
 
-        const auto targets = q->region.orientation.targetRotations();
         const Eigen::Vector3d goalPos = goalPosition(*q);
         const std::vector<int> path = fs.topologicalPath(q->start.translation(), q->startPlaceIndex, goalPos,
                                                          q->goalPlaceIndex, [this](int p) { return placeCost(p); });
@@ -252,83 +313,116 @@ namespace ompl_semantic
         steps.push_back({q->goalPlaceIndex, -1});
         properties_["topological steps INTEGER"] = std::to_string(steps.size());
 
+        const RigidBody &object = *scene.body(q->object);
+        const Eigen::Vector3d pointing = q->region.leadBody.normalized();
+        const double objectLength = object.extentAlong(pointing) + object.extentAlong(-pointing);
+
         auto result = std::make_shared<og::PathGeometric>(si_, pdef_->getStartState(0));
         ob::ScopedState<> current(space);
         space->copyState(current.get(), pdef_->getStartState(0));
-        int keysFound = 0;
+        int keysFound = 0, innerSteps = 0;
         const double clearance = std::max(q->clearance, 1e-5);
+        // The through hole entered aligned at the last border, until it is crossed.
+        struct Entry
+        {
+            InsertionRegion region;
+            const PassageSpec *passage = nullptr;
+        };
+        std::optional<Entry> entry;
 
         for (std::size_t i = 0; i < steps.size(); ++i)
         {
             const Step &st = steps[i];
             const std::string label = "step " + std::to_string(i + 1);
             const auto t = std::chrono::steady_clock::now();
+            auto fail = [&](const std::string &why, ob::PlannerStatus status) {
+                properties_["failed step INTEGER"] = std::to_string(i + 1);
+                properties_[label + " time REAL"] = std::to_string(seconds(t));
+                stepReports_.push_back(label + ": " + why);
+                return ptc ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : status;
+            };
             // Step goal.
             ob::GoalPtr goal;
-            if (st.border < 0)
-                goal = pdef_->getGoal();
-            else
+            ob::ScopedState<> key(space);
+            if (st.border >= 0 && entry && entry->passage && entry->passage->placeIndex == st.place)
+            {
+                // Crossing a through hole entered aligned: straight along its axis until the whole object is past
+                // the far opening, with the checks of the final insertion.
+                const Border &bd = fs.borders()[st.border];
+                const Entry in = *entry;
+                entry.reset();
+                const double margin = std::max(2.0 * std::max(in.passage->clearance, 1e-5), 1e-3);
+                const Eigen::Quaterniond rotation(stateToPose(current.get()).linear());
+                bool exitValid = false;
+                for (double m : {margin, 0.5 * margin, 0.25 * margin})
+                {
+                    poseToState(in.region.pose(in.passage->length + objectLength + m, rotation), key.get());
+                    if ((exitValid = si_->isValid(key.get())))
+                        break;
+                }
+                if (!exitValid)
+                    return fail("crossing " + in.passage->place + ": every configuration just past its far opening " +
+                                    bd.name + " is in collision",
+                                ob::PlannerStatus::ABORT);
+                if (si_->checkMotion(current.get(), key.get()))
+                {
+                    result->append(key.get());
+                    space->copyState(current.get(), key.get());
+                    properties_[label + " time REAL"] = std::to_string(seconds(t));
+                    stepReports_.push_back(label + ": straight through " + in.passage->place + " along its axis, out of " +
+                                           bd.name);
+                    continue;
+                }
+                goal = std::make_shared<ob::GoalState>(si_);
+                goal->as<ob::GoalState>()->setState(key);
+                goal->as<ob::GoalState>()->setThreshold(1e-9);
+            }
+            else if (st.border >= 0)
             {
                 const Border &bd = fs.borders()[st.border];
-                ob::ScopedState<> key(space);
+                const int next = bd.placeA == st.place ? bd.placeB : bd.placeA;
+                const PassageSpec *passage = q->passage(next);
                 bool found = false;
                 std::uint64_t tries = 0;
-                if (options_.keyConfigurations && bd.opening && bd.placeB == q->goalPlaceIndex)
+                const bool aligned = options_.keyConfigurations && bd.opening && (next == q->goalPlaceIndex || passage);
+                if (aligned && next == q->goalPlaceIndex)
+                    found = alignedKey(q->region, clearance, ptc, key.get(), tries);
+                else if (aligned)
                 {
-                    // Key configuration: aligned as the constraints say, leading point just outside the opening.
-                    const double margin = std::max(2.0 * clearance, 1e-3);
-                    samplers::BorderSpec spec;
-                    spec.center = q->region.pose(-margin, targets.front()).translation();
-                    spec.normal = q->region.into;
-                    spec.radius = 0.25 * clearance;
-                    samplers::KeySearchParams kp;
-                    kp.normalStep = margin;
-                    kp.normalSteps = 3;
-                    kp.inPlaneStep = 0.2 * clearance;
-                    kp.inPlaneSteps = 1;
-                    samplers::KeyConfigurationSampler keys(si_, spec, q->region.orientation, kp);
-                    keys.setLocalSeed(static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30)));
-                    found = keys.sample(key.get(), ptc, keyAttempts_);
-                    tries = keys.attempts();
+                    Entry in;
+                    in.passage = passage;
+                    in.region.openingCenter = bd.center;
+                    in.region.into = bd.placeB == next ? bd.normal : Eigen::Vector3d(-bd.normal);
+                    in.region.leadBody = q->region.leadBody;
+                    in.region.orientation = passage->orientation;
+                    // Enter along the direction of travel, whichever opening it is.
+                    in.region.orientation.primary.worldTarget = in.region.into;
+                    found = alignedKey(in.region, std::max(passage->clearance, 1e-5), ptc, key.get(), tries);
+                    entry = in;
                 }
                 else
-                {
-                    // No orientation knowledge: any collision-free configuration with its origin on the border.
-                    ompl::RNG &rng = rng_;
-                    Eigen::Vector3d u = bd.normal.unitOrthogonal(), v = bd.normal.cross(u);
-                    for (unsigned k = 0; k < keyAttempts_ && !ptc && !found; ++k, ++tries)
-                    {
-                        const double r = bd.extent * std::sqrt(rng.uniform01()), a = rng.uniformReal(-M_PI, M_PI);
-                        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-                        pose.translation() = bd.center + r * (std::cos(a) * u + std::sin(a) * v);
-                        double qd[4];
-                        rng.quaternion(qd);
-                        pose.linear() = Eigen::Quaterniond(qd[3], qd[0], qd[1], qd[2]).normalized().toRotationMatrix();
-                        poseToState(pose, key.get());
-                        found = si_->isValid(key.get());
-                    }
-                }
+                    found = randomKey(bd, ptc, key.get(), tries);
                 properties_["key configuration " + std::to_string(i + 1) + " found BOOLEAN"] = found ? "1" : "0";
                 // Each try is a configuration drawn (and checked): it counts as a sample, as the tree's do.
                 properties_["key configuration " + std::to_string(i + 1) + " tries INTEGER"] = std::to_string(tries);
                 *samples_ += tries;
                 if (!found)
-                {
-                    properties_["failed step INTEGER"] = std::to_string(i + 1);
-                    properties_[label + " time REAL"] = std::to_string(seconds(t));
-                    stepReports_.push_back(label + ": no configuration found at border " + bd.name + " after " +
-                                           std::to_string(tries) + " tries" + (ptc ? " (time limit)" : ""));
-                    return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-                }
+                    return fail("no collision-free " + std::string(aligned ? "aligned " : "") +
+                                    "configuration found at border " + bd.name + " in " + std::to_string(tries) +
+                                    " tries" + (ptc ? " (time limit)" : " (key_attempts)"),
+                                ob::PlannerStatus::ABORT);
                 ++keysFound;
                 goal = std::make_shared<ob::GoalState>(si_);
                 goal->as<ob::GoalState>()->setState(key);
                 goal->as<ob::GoalState>()->setThreshold(1e-9);
             }
+            else
+                goal = pdef_->getGoal();
+
             // Sampling restricted to the place crossed.
             samplers::RegionSpec region;
             samplers::Place sp;
-            const bool goalStep = st.place == q->goalPlaceIndex;
+            const bool goalStep = st.border < 0;
             // For the goal place, the cells bound the object's leading point; shift them to bound its origin.
             const Eigen::Vector3d shift =
                 goalStep ? Eigen::Vector3d(-(q->region.into * q->region.leadBody.norm())) : Eigen::Vector3d::Zero();
@@ -350,11 +444,11 @@ namespace ompl_semantic
             if (!goalStep && options_.keyConfigurations)
             {
                 // The key configuration may be in plain sight of the current state: try the straight motion first.
-                const ob::State *key = goal->as<ob::GoalState>()->getState();
-                if (si_->checkMotion(current.get(), key))
+                const ob::State *target = goal->as<ob::GoalState>()->getState();
+                if (si_->checkMotion(current.get(), target))
                 {
-                    result->append(key);
-                    space->copyState(current.get(), key);
+                    result->append(target);
+                    space->copyState(current.get(), target);
                     properties_[label + " time REAL"] = std::to_string(seconds(t));
                     stepReports_.push_back(label + ": straight motion to the key configuration at border " +
                                            fs.borders()[st.border].name);
@@ -394,24 +488,24 @@ namespace ompl_semantic
             prepareForOmpl152(*inner, sub);
             inner->setProblemDefinition(sub);
             inner->setup();
+            ++innerSteps;
+            properties_["inner planner steps INTEGER"] = std::to_string(innerSteps);
             const ob::PlannerStatus status = inner->solve(ptc);
-            properties_[label + " time REAL"] = std::to_string(seconds(t));
             const std::string where = st.border >= 0 ? "border " + fs.borders()[st.border].name : "the goal region in " + q->goalPlace;
             if (status != ob::PlannerStatus::EXACT_SOLUTION)
-            {
-                properties_["failed step INTEGER"] = std::to_string(i + 1);
-                stepReports_.push_back(label + ": crossing " + scene.places[st.place].name + " to " + where + ": " +
-                                       status.asString());
-                return ptc ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : status;
-            }
+                return fail("crossing " + scene.places[st.place].name + " to " + where + ": " +
+                                innerFailure(inner_, status, ptc),
+                            status);
+            properties_[label + " time REAL"] = std::to_string(seconds(t));
             auto stepPath = std::static_pointer_cast<og::PathGeometric>(sub->getSolutionPath());
             for (std::size_t k = 1; k < stepPath->getStateCount(); ++k)
                 result->append(stepPath->getState(k));
             space->copyState(current.get(), stepPath->getStates().back());
-            stepReports_.push_back(label + ": crossed " + scene.places[st.place].name + " to " + where + " (" +
-                                   std::to_string(stepPath->getStateCount()) + " states)");
+            stepReports_.push_back(label + ": crossed " + scene.places[st.place].name + " to " + where + " with " +
+                                   inner_ + " (" + std::to_string(stepPath->getStateCount()) + " states)");
         }
         properties_["key configurations found INTEGER"] = std::to_string(keysFound);
+        properties_["inner planner steps INTEGER"] = std::to_string(innerSteps);
         pdef_->addSolutionPath(result, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }

@@ -77,6 +77,8 @@ namespace ompl_semantic
                 kb.addFact("has_opening_direction", {sym(p.name), v3(p.openingDirection())}, s);
                 kb.addFact("has_symmetric_vector", {sym(p.name), v3(p.symmetricVector())}, s);
                 kb.addFact("has_origin", {sym(p.name), v3(p.floorCenter())}, s);
+                if (p.throughHole)
+                    kb.addFact("through_hole", {sym(p.name)}, s);
             }
         }
         const auto &borders = env.freeSpace().borders();
@@ -94,9 +96,13 @@ namespace ompl_semantic
             kb.addFact("has_center", {sym(b.name), v3(b.center)}, s);
         }
         for (const auto &c : env.clearances())
+        {
             if (c.sameShape)
                 kb.addFact("radial_clearance", {sym(c.body), sym(c.place), dl::Value::number(c.section)},
                            src + ": measured clearance");
+            kb.addFact("section_clearance", {sym(c.body), sym(c.place), dl::Value::number(c.section)},
+                       src + ": measured clearance");
+        }
     }
 
     void emitActionFacts(const ActionSpec &a, dl::KnowledgeBase &kb)
@@ -224,21 +230,22 @@ namespace ompl_semantic
                 return body->elements.openingDirection;
             return std::nullopt;
         };
+        auto constraintOf = [&](const std::string &relation, const dl::Value &element, const dl::Value &target) {
+            GeometricConstraint c;
+            c.relation = relation;
+            c.element = element.str();
+            const auto bv = bodyVector(c.element);
+            if (!bv)
+                throw InputError(body->where, "body '" + body->name + "': the rules constrain its " + c.element +
+                                                  ", which the scene does not define (add it under 'elements')");
+            c.bodyVector = bv->normalized();
+            c.targetVector = toEigen(target).normalized();
+            c.worldVector = c.relation == "against" ? Eigen::Vector3d(-c.targetVector) : c.targetVector;
+            return c;
+        };
         for (const char *rel : {"against", "same_direction"})
             for (const auto &a : kb_.query(std::string(rel) + "(" + action.id + ", ?e, ?v)"))
-            {
-                GeometricConstraint c;
-                c.relation = rel;
-                c.element = a[0].second.str();
-                const auto bv = bodyVector(c.element);
-                if (!bv)
-                    throw InputError(body->where, "body '" + body->name + "': the rules constrain its " + c.element +
-                                                      ", which the scene does not define (add it under 'elements')");
-                c.bodyVector = bv->normalized();
-                c.targetVector = toEigen(a[1].second).normalized();
-                c.worldVector = c.relation == "against" ? Eigen::Vector3d(-c.targetVector) : c.targetVector;
-                q->constraints.push_back(c);
-            }
+                q->constraints.push_back(constraintOf(rel, a[0].second, a[1].second));
 
         // Goal region: on the hole's axis, aligned as the constraints say.
         const Clearance *clear = env_.clearance(action.object, q->goalPlace);
@@ -255,32 +262,63 @@ namespace ompl_semantic
         r.tolerance = std::max(q->clearance, 1e-4);
         r.angleTolerance = std::max(q->clearance / std::max(body->mesh.radius(), 1e-3), 1e-3);
 
-        int primaryIndex = -1, secondaryIndex = -1;
-        for (std::size_t i = 0; i < q->constraints.size(); ++i)
-        {
-            const auto &c = q->constraints[i];
-            if (c.element == "pointing_direction" && primaryIndex < 0)
-                primaryIndex = static_cast<int>(i);
-            else if (c.element == "symmetric_vector" && secondaryIndex < 0)
-                secondaryIndex = static_cast<int>(i);
-        }
-        if (primaryIndex < 0)
-        {
-            // Without an Against constraint the body still has to enter along the hole's axis.
-            q->constraints.push_back({"against", "pointing_direction", p, -r.into, r.into});
-            primaryIndex = static_cast<int>(q->constraints.size()) - 1;
-        }
-        const GeometricConstraint *primary = &q->constraints[primaryIndex];
-        const GeometricConstraint *secondary = secondaryIndex >= 0 ? &q->constraints[secondaryIndex] : nullptr;
-        r.orientation.primary = {primary->bodyVector, primary->worldVector};
+        // The orientation of entering a hole along its axis (into), as the constraints say.
         const int order = body->section ? body->section->symmetryOrder() : 1;
-        r.orientation.symmetryOrder = static_cast<unsigned>(order);
-        if (secondary && order != 0)
+        auto orientationOf = [&](std::vector<GeometricConstraint> &constraints, const Eigen::Vector3d &into,
+                                 const Clearance *fit) {
+            int primaryIndex = -1, secondaryIndex = -1;
+            for (std::size_t i = 0; i < constraints.size(); ++i)
+            {
+                const auto &c = constraints[i];
+                if (c.element == "pointing_direction" && primaryIndex < 0)
+                    primaryIndex = static_cast<int>(i);
+                else if (c.element == "symmetric_vector" && secondaryIndex < 0)
+                    secondaryIndex = static_cast<int>(i);
+            }
+            if (primaryIndex < 0)
+            {
+                // Without an Against constraint the body still has to enter along the hole's axis.
+                constraints.push_back({"against", "pointing_direction", p, -into, into});
+                primaryIndex = static_cast<int>(constraints.size()) - 1;
+            }
+            const GeometricConstraint &primary = constraints[primaryIndex];
+            samplers::GoalOrientationSpec o;
+            o.primary = {primary.bodyVector, primary.worldVector};
+            o.symmetryOrder = static_cast<unsigned>(order);
+            if (secondaryIndex >= 0 && order != 0)
+            {
+                Eigen::Vector3d target = constraints[secondaryIndex].worldVector;
+                if (fit)
+                    target = Eigen::AngleAxisd(fit->roll, -into) * target;
+                o.secondary = samplers::AxisConstraint{constraints[secondaryIndex].bodyVector, target};
+            }
+            return o;
+        };
+        r.orientation = orientationOf(q->constraints, r.into, clear);
+
+        // Through holes on the way: where the rules say the object must pass aligned (passage_constraint).
+        for (std::size_t i = 0; i < scene.places.size(); ++i)
         {
-            Eigen::Vector3d target = secondary->worldVector;
-            if (clear)
-                target = Eigen::AngleAxisd(clear->roll, goal->openingDirection()) * target;
-            r.orientation.secondary = samplers::AxisConstraint{secondary->bodyVector, target};
+            const Place &pl = scene.places[i];
+            if (pl.kind != Place::Kind::Hole || !pl.throughHole || static_cast<int>(i) == q->goalPlaceIndex)
+                continue;
+            const auto rows = kb_.query("passage_constraint(" + action.id + ", " + pl.name + ", ?r, ?e, ?v)");
+            if (rows.empty())
+                continue;
+            PassageSpec ps;
+            ps.place = pl.name;
+            ps.placeIndex = static_cast<int>(i);
+            for (const auto &a : rows)
+                ps.constraints.push_back(constraintOf(a[0].second.str(), a[1].second, a[2].second));
+            const Clearance *fit = env_.clearance(action.object, pl.name);
+            ps.clearance = fit ? fit->section : 0.0;
+            ps.axis = pl.openingDirection();
+            ps.topCenter = pl.openingCenter();
+            ps.bottomCenter = pl.floorCenter();
+            ps.length = pl.zMax - pl.zMin;
+            // The roll of the best fit only where the rules fix the roll (same shape); otherwise it stays free.
+            ps.orientation = orientationOf(ps.constraints, -ps.axis, fit);
+            q->passages.push_back(std::move(ps));
         }
 
         try

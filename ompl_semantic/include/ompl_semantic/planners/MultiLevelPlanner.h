@@ -88,6 +88,14 @@ namespace ompl_semantic
         ompl::base::PlannerStatus solveDirect(const ompl::base::PlannerTerminationCondition &ptc);
         ompl::base::PlannerStatus solveSteps(const ompl::base::PlannerTerminationCondition &ptc);
         ompl::base::PlannerPtr makeInner() const;
+        /** A collision-free configuration aligned with \a entry's orientation, its leading point just outside the
+            opening (a margin from the clearance); tries while the condition allows (key_attempts, 0 = no bound). */
+        bool alignedKey(const InsertionRegion &entry, double clearance, const ompl::base::PlannerTerminationCondition &ptc,
+                        ompl::base::State *key, std::uint64_t &tries);
+        /** A collision-free configuration of random orientation with its origin on \a border (no orientation
+            knowledge: GT, GTS and every border that is no hole's opening). */
+        bool randomKey(const Border &border, const ompl::base::PlannerTerminationCondition &ptc, ompl::base::State *key,
+                       std::uint64_t &tries);
         /** The funnel (orientation schedule and approach-axis bias) towards the query's goal region. */
         samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q) const;
         double placeCost(int place) const;
@@ -105,7 +113,7 @@ namespace ompl_semantic
         double axisSlope_ = 0.02;
         double narrowCost_ = 10.0;
         std::string profile_ = "exponential";
-        unsigned keyAttempts_ = 200;
+        unsigned keyAttempts_ = 0;  ///< 0: no bound, the time limit decides
         ompl::RNG rng_;
         std::map<std::string, std::string> properties_;
         std::vector<std::string> stepReports_;

@@ -66,6 +66,23 @@ namespace ompl_semantic
         mutable ompl::RNG rng_;
     };
 
+    /** \brief A through hole the object must cross aligned when its topological path goes through the hole (the
+        rules' passage_constraint), in world coordinates. The planner enters it through the opening on the side it
+        comes from: the pointing direction then points along the direction of travel. */
+    struct PassageSpec
+    {
+        std::string place;
+        int placeIndex = -1;
+        std::vector<GeometricConstraint> constraints;
+        /** \brief For entering through the top opening (travel along -axis); the planner sets primary.worldTarget
+            to the direction of travel. */
+        samplers::GoalOrientationSpec orientation;
+        Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, world: out of the top opening
+        Eigen::Vector3d topCenter = Eigen::Vector3d::Zero(), bottomCenter = Eigen::Vector3d::Zero();
+        double length = 0.0;     ///< between the two openings
+        double clearance = 0.0;  ///< radial clearance of the object's section in the hole's, at the best roll
+    };
+
     /** \brief The path planning query description (paper 3.4, Fig. 5) as an OMPL problem definition: a stock
         planner sees an ordinary ProblemDefinition; the semantic planners read the extra data. */
     class PathPlanningQuery : public ompl::base::ProblemDefinition
@@ -85,6 +102,16 @@ namespace ompl_semantic
         double clearance = 0.0;            ///< of the object in the goal place
         /** \brief Complexity (free, narrow) and congestion of each place, as the rules concluded. */
         std::map<std::string, std::string> placeComplexity, placeCongestion;
+        /** \brief Through holes the object may have to cross on its way, with their alignment constraints. */
+        std::vector<PassageSpec> passages;
+        /** \brief The passage of place \a placeIndex, or null. */
+        const PassageSpec *passage(int placeIndex) const
+        {
+            for (const auto &p : passages)
+                if (p.placeIndex == placeIndex)
+                    return &p;
+            return nullptr;
+        }
         /** \brief The Datalog explanation of the goal place, for users who wonder why. */
         std::string goalPlaceProof;
     };
