@@ -1,0 +1,22 @@
+# Generality suite (issue 12): a blind hole 10.4 times as deep as wide (scenes/generality/deep_hole): square
+# bar, 3 %, inserted 55-99 mm deep.
+# Run: ompl-semantic bench config/generality/deep_hole.yaml --out out/generality/deep_hole
+scene: ../../scenes/generality/deep_hole/scene.yaml
+actions:
+  - {id: insert_bar, identity: insert, object: bar, reference: well, constraints: [shape_aligned]}
+planning: {strategy: GTO, planner: RRT, time: 60, seed: 1}
+campaign:
+  runs: 20
+  time: 60
+  memory: 4096
+  seed: 1
+  planners:
+    - {strategy: GTO}
+    - {strategy: GO}
+    - {strategy: G}
+    - {strategy: GT}
+    - {strategy: GTS}
+    - {planner: RRTConnect}
+    - {planner: KPIECE1}
+    - {planner: BITstar}  # with a bounded informed sampler (README, BIT*)
+    - {name: PRM_bridge, planner: PRM, valid_state_sampler: bridge_test}
