@@ -11,8 +11,9 @@
 #   hex  (hexagon, circumradius 12.0 mm, rotation 0.3, width 20.78 mm) in h_hex (hexagon, circumradius
 #        12.96 mm, rotation 0.2): (12.96 - 12.0) cos(30 deg) = 0.831 mm = 4 %
 #   poly (given convex pentagon, width 24.03 mm) in h_poly (the pentagon offset outwards by 0.721 mm,
-#        vertices in the same order, rotation 0.4): 0.721 mm = 3 %; the pentagon has no symmetry, so only
-#        one roll fits.
+#        vertices in the same order, rotation 0.4): 0.721 mm = 3 % about a common origin; the loader centres
+#        each polygon on its own area centroid, 16.4 um apart for these two, which leaves 0.708 mm = 2.95 %.
+#        The pentagon has no symmetry, so only one roll fits.
 # Goal rolls about the hole axis: tri 0.5 (mod 120 deg), rect 0.3 (mod 180 deg), hex -0.1 (mod 60 deg),
 # poly 0.4.
 name: rotated_sections
