@@ -1,6 +1,7 @@
 # Generality suite (issue 12): a horizontal hole axis. A block mounted on a vertical back plate, rotated
 # -90 degrees about the world y axis, so that its blind hole opens sideways (towards -x) 100 mm above the
-# floor. The square peg starts standing upright on the floor and must be laid on its side to enter.
+# floor. The square peg starts standing upright on the floor behind a screen (160 mm high, 200 mm wide,
+# 100 mm in front of the opening) and must go over or round it and be laid on its side to enter.
 # The tightest fit of the suite.
 # Units: metres and radians; quaternions are [w, x, y, z].
 #
@@ -17,6 +18,10 @@ bodies:
     class: Wall
     geometry: {type: box, size: [0.01, 0.24, 0.2]}
     pose: {position: [0.145, 0.0, 0.1]}
+  - name: screen
+    class: Wall
+    geometry: {type: box, size: [0.01, 0.2, 0.16]}
+    pose: {position: [-0.04, 0.0, 0.08]}
   - name: block
     class: HoleBlock
     mobility: fixed
