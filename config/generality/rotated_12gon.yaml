@@ -1,5 +1,5 @@
 # Generality suite (issue 12): the 12-gon prism into the 12-gon hole whose section is rotated by 0.1745 rad
-# (scenes/generality/rotated_12gon), the issue's rotated-section case (2.5 % clearance).
+# (scenes/generality/rotated_12gon), the issue's rotated-section case (1.2 % clearance: tight enough that the roll matters).
 # Run: ompl-semantic bench config/generality/rotated_12gon.yaml --out out/generality/rotated_12gon
 scene: ../../scenes/generality/rotated_12gon/scene.yaml
 actions:

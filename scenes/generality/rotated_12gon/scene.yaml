@@ -4,9 +4,11 @@
 # Units: metres and radians; quaternions are [w, x, y, z].
 #
 # Designed fit: peg = regular 12-gon, circumradius 12.0 mm (width 2 * 12.0 * cos(15 deg) = 23.18 mm), 40 mm
-# long; hole = regular 12-gon, circumradius 12.6 mm, rotation 0.1745, 40 mm deep. Aligned (roll 10 deg),
-# radial clearance = (12.6 - 12.0) cos(15 deg) = 0.580 mm = 2.5 % of the width. With the roll left at 0 the
-# peg does not fit: its vertices stand 10 degrees off the hole's.
+# long; hole = regular 12-gon, circumradius 12.288 mm, rotation 0.1745, 40 mm deep. Aligned (roll 10 deg),
+# radial clearance = (12.288 - 12.0) cos(15 deg) = 0.278 mm = 1.2 % of the width. The fit is tight enough
+# that the roll matters: the peg's circumradius (12.0 mm) exceeds the hole's apothem (11.869 mm), so with
+# the roll 10 degrees off (e.g. left at 0) the peg's vertices cut the hole's edges. (Above 1.77 % a 12-gon
+# fits at every roll and a wrong roll would go unnoticed.)
 name: rotated_12gon
 units: metres
 workspace: {min: [-0.15, -0.15, 0.0], max: [0.15, 0.15, 0.25]}
@@ -20,7 +22,7 @@ bodies:
     geometry:
       type: block
       size: [0.1, 0.1, 0.05]
-      holes: [{name: h12, section: {shape: regular, sides: 12, circumradius: 0.0126, rotation: 0.1745}, at: [0.0, 0.0], depth: 0.04}]
+      holes: [{name: h12, section: {shape: regular, sides: 12, circumradius: 0.012288, rotation: 0.1745}, at: [0.0, 0.0], depth: 0.04}]
     pose: {position: [0.0, 0.0, 0.025]}
   - name: p12
     class: Peg
