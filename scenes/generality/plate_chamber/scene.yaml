@@ -1,6 +1,6 @@
 # Generality suite (issue 12): two narrow borders in a row. A square peg must pass a through hole in a
 # plate (10 % clearance) into a closed chamber, cross the chamber and go into a blind hole (2 %) in the
-# chamber's floor, offset 92 mm sideways from the first hole, so the two holes are never on one line.
+# chamber's floor, offset 85 mm sideways from the first hole, so the two holes are never on one line.
 # Units: metres and radians; quaternions are [w, x, y, z].
 #
 # Designed fits (radial clearance = (hole side - peg side) / 2; width = the peg's side, 20 mm):
