@@ -7,7 +7,7 @@
 # long; hole = regular 12-gon, circumradius 12.288 mm, rotation 0.1745, 40 mm deep. Aligned (roll 10 deg),
 # radial clearance = (12.288 - 12.0) cos(15 deg) = 0.278 mm = 1.2 % of the width. The fit is tight enough
 # that the roll matters: the peg's circumradius (12.0 mm) exceeds the hole's apothem (11.869 mm), so with
-# the roll 10 degrees off (e.g. left at 0) the peg's vertices cut the hole's edges. (Above 1.77 % a 12-gon
+# the roll 10 degrees off (e.g. left at 0) the peg's vertices cut the hole's edges. (Above 1.76 % a 12-gon
 # fits at every roll and a wrong roll would go unnoticed.)
 name: rotated_12gon
 units: metres
