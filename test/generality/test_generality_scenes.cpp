@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -61,7 +63,16 @@ namespace
         /** Fits whose FCL-measured gap at the inserted pose the current code gets wrong (issue 12: the
             inserted pose ignores the section's rotation): asserted to be wrong until the fix. */
         std::set<std::string> knownMeasuredDefects;
+        /** What makes the scene what it is beyond holes, clearances and paths (the rod's aspect ratio, the hole's
+            depth, ...), checked on the same environment; may be empty. */
+        std::function<void()> property;
     };
+
+    void longThinRodIsAtLeastFifteenTimesItsWidth();
+    void deepHoleIsTenTimesAsDeepAsWide();
+    void cornerHoleIsNearTheWorkspaceBoundary();
+    void otherMovableBodiesAreObstacles();
+    void enclosureStartIsInsideTheRoomAndTheWindowIsItsOnlyWayOut();
 
     Eigen::Vector3d v(double x, double y, double z)
     {
@@ -146,7 +157,8 @@ namespace
              {{"WINDOW", v(1, 0, 0)}, {"H_GOAL", kUp}},
              {{"hex", "H_GOAL", 0.09, evenWidth(0.012, 6)}},
              {{"insert_hex", "H_GOAL", {"ROOM", "WINDOW", "P1", "H_GOAL"}, 1, ""}},
-             {}},
+             {},
+             enclosureStartIsInsideTheRoomAndTheWindowIsItsOnlyWayOut},
             {"several_movables",
              {{"H_CYL", kUp}, {"H_SQ", kUp}, {"H_HEX", kUp}},
              {{"cyl", "H_CYL", 0.015, evenWidth(0.01, 32)},
@@ -155,22 +167,26 @@ namespace
              {{"insert_cyl", "H_CYL", {"P1", "H_CYL"}, 1, ""},
               {"insert_sq", "H_SQ", {"P1", "H_SQ"}, 1, ""},
               {"insert_hex", "H_HEX", {"P1", "H_HEX"}, 1, ""}},
-             {}},
+             {},
+             otherMovableBodiesAreObstacles},
             {"long_thin",
              {{"BORE", kUp}},
              {{"rod", "BORE", 0.05, evenWidth(0.003, 16)}},
              {{"insert_rod", "BORE", {"P1", "BORE"}, 1, ""}},
-             {}},
+             {},
+             longThinRodIsAtLeastFifteenTimesItsWidth},
             {"workspace_boundary",
              {{"H_CORNER", kUp}},
              {{"pent", "H_CORNER", 0.02, 0.01 * (1.0 + std::cos(kPi / 5))}},
              {{"insert_pent", "H_CORNER", {"P1", "H_CORNER"}, 1, ""}},
-             {}},
+             {},
+             cornerHoleIsNearTheWorkspaceBoundary},
             {"deep_hole",
              {{"SHAFT", kUp}},
              {{"bar", "SHAFT", 0.03, 0.01}},
              {{"insert_bar", "SHAFT", {"P1", "SHAFT"}, 1, ""}},
-             {}},
+             {},
+             deepHoleIsTenTimesAsDeepAsWide},
         };
         return all;
     }
@@ -178,6 +194,17 @@ namespace
     std::string source(const std::string &rel)
     {
         return std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/" + rel;
+    }
+
+    /** Each scene's environment, built once per process: the octree is most of a test's time, and several
+        tests read the same scene. */
+    std::shared_ptr<const Environment> environment(const std::string &path)
+    {
+        static std::map<std::string, std::shared_ptr<const Environment>> cache;
+        auto &env = cache[std::filesystem::weakly_canonical(path).string()];
+        if (!env)
+            env = Environment::load(path);
+        return env;
     }
 
     int placeIndex(const Scene &scene, const std::string &name)
@@ -204,7 +231,7 @@ namespace
             else if (border.placeB == at)
                 at = border.placeA;
             else
-                return out;  // not a chain: the comparison with the design fails
+                return out; // not a chain: the comparison with the design fails
             out.push_back(scene.places[at].name);
         }
         return out;
@@ -218,7 +245,7 @@ namespace
         std::string scenePath() const { return source("scenes/generality/" + expect().name + "/scene.yaml"); }
         std::string experimentPath() const { return source("config/generality/" + expect().name + ".yaml"); }
     };
-}  // namespace
+} // namespace
 
 TEST(GeneralitySuite, SuiteHasAnExpectationForEveryScene)
 {
@@ -235,189 +262,213 @@ TEST(GeneralitySuite, SuiteHasAnExpectationForEveryScene)
     EXPECT_GE(expected.size(), 12u);
 }
 
-TEST_P(GeneralityScene, HoleAxesAndClearancesAreAsDesigned)
+namespace
 {
-    const auto env = Environment::load(scenePath());
-    const Scene &scene = env->scene();
-    for (const auto &[place, opening] : expect().openings)
+    void checkHoleAxesAndClearances(const SceneExpectation &expect, const std::string &scenePath)
     {
-        const Place *p = scene.place(place);
-        ASSERT_NE(p, nullptr) << place;
-        ASSERT_EQ(p->kind, Place::Kind::Hole) << place;
-        EXPECT_LT((p->openingDirection() - opening).norm(), 1e-6)
-            << place << ": opening " << p->openingDirection().transpose() << ", designed " << opening.transpose();
+        const auto env = environment(scenePath);
+        const Scene &scene = env->scene();
+        for (const auto &[place, opening] : expect.openings)
+        {
+            const Place *p = scene.place(place);
+            ASSERT_NE(p, nullptr) << place;
+            ASSERT_EQ(p->kind, Place::Kind::Hole) << place;
+            EXPECT_LT((p->openingDirection() - opening).norm(), 1e-6)
+                << place << ": opening " << p->openingDirection().transpose() << ", designed " << opening.transpose();
+        }
+        for (const auto &f : expect.fits)
+        {
+            SCOPED_TRACE(f.body + " in " + f.place);
+            const Clearance *c = env->clearance(f.body, f.place);
+            ASSERT_NE(c, nullptr);
+            EXPECT_TRUE(c->sameShape);
+            EXPECT_NEAR(c->width, f.width, 1e-6);
+            // The designed gap to within 1 % of itself (the scene's numbers are rounded to micrometres).
+            EXPECT_NEAR(c->section, f.relative * f.width, 0.01 * f.relative * f.width);
+            EXPECT_NEAR(c->relative(), f.relative, 0.01 * f.relative);
+            // FCL at the inserted pose must see the same gap: the inserted pose is the one planning aims at.
+            const bool knownWrong = expect.knownMeasuredDefects.count(f.body + "/" + f.place) > 0;
+            const bool agrees = c->measured > 0.0 && std::abs(c->measured - c->section) <= 0.05 * c->section + 1e-6;
+            if (knownWrong)
+                EXPECT_FALSE(agrees) << "the measured clearance now agrees (" << c->measured
+                                     << " m): the known defect is fixed, remove it from knownMeasuredDefects";
+            else
+                EXPECT_TRUE(agrees) << "FCL distance at the inserted pose " << c->measured << " m, section clearance "
+                                    << c->section << " m";
+        }
+        EXPECT_TRUE(env->minClearance().has_value());
     }
-    for (const auto &f : expect().fits)
-    {
-        SCOPED_TRACE(f.body + " in " + f.place);
-        const Clearance *c = env->clearance(f.body, f.place);
-        ASSERT_NE(c, nullptr);
-        EXPECT_TRUE(c->sameShape);
-        EXPECT_NEAR(c->width, f.width, 1e-6);
-        // The designed gap to within 1 % of itself (the scene's numbers are rounded to micrometres).
-        EXPECT_NEAR(c->section, f.relative * f.width, 0.01 * f.relative * f.width);
-        EXPECT_NEAR(c->relative(), f.relative, 0.01 * f.relative);
-        // FCL at the inserted pose must see the same gap: the inserted pose is the one planning aims at.
-        const bool knownWrong = expect().knownMeasuredDefects.count(f.body + "/" + f.place) > 0;
-        const bool agrees = c->measured > 0.0 && std::abs(c->measured - c->section) <= 0.05 * c->section + 1e-6;
-        if (knownWrong)
-            EXPECT_FALSE(agrees) << "the measured clearance now agrees (" << c->measured
-                                 << " m): the known defect is fixed, remove it from knownMeasuredDefects";
-        else
-            EXPECT_TRUE(agrees) << "FCL distance at the inserted pose " << c->measured << " m, section clearance "
-                                << c->section << " m";
-    }
-    EXPECT_TRUE(env->minClearance().has_value());
-}
 
-TEST_P(GeneralityScene, EveryActionBecomesAQueryAlongTheDesignedPath)
-{
-    const Experiment exp = loadExperiment(experimentPath());
-    ASSERT_EQ(std::filesystem::weakly_canonical(exp.scenePath), std::filesystem::weakly_canonical(scenePath()));
-    const auto env = Environment::load(exp.scenePath);
-    const auto kb = buildKnowledge(*env, exp.actions);
-    ASSERT_EQ(exp.actions.size(), expect().actions.size());
-    for (std::size_t a = 0; a < exp.actions.size(); ++a)
+    /** Every action becomes a query whose goal, constraints and topological path are the designed ones. */
+    void checkQueries(const SceneExpectation &expect, const std::string &experimentPath, const std::string &scenePath)
     {
-        const ActionExpectation &ae = expect().actions[a];
-        SCOPED_TRACE(ae.id);
-        ASSERT_EQ(exp.actions[a].id, ae.id);
-        auto si = makeSpaceInformation(*env, exp.actions[a].object);
-        QueryConstructor ppqc(*env, kb);
-        PathPlanningQueryPtr q;
-        std::string refusal;
-        try
+        const Experiment exp = loadExperiment(experimentPath);
+        ASSERT_EQ(std::filesystem::weakly_canonical(exp.scenePath), std::filesystem::weakly_canonical(scenePath));
+        const auto env = environment(exp.scenePath);
+        const auto kb = buildKnowledge(*env, exp.actions);
+        ASSERT_EQ(exp.actions.size(), expect.actions.size());
+        for (std::size_t a = 0; a < exp.actions.size(); ++a)
         {
-            q = ppqc.construct(exp.actions[a], si, 1);
-        }
-        catch (const InputError &e)
-        {
-            refusal = e.what();
-        }
-        if (!ae.knownDefect.empty())
-        {
-            EXPECT_THAT(refusal, ::testing::ContainsRegex(ae.knownDefect))
-                << "the action is no longer refused as recorded: if it now constructs, the known defect is fixed; "
-                   "remove knownDefect so that the full checks run";
-            continue;
-        }
-        ASSERT_TRUE(q) << "refused: " << refusal;
-        EXPECT_EQ(q->goalPlace, ae.goalPlace);
-        const Place *goal = env->scene().place(ae.goalPlace);
-        ASSERT_NE(goal, nullptr);
-
-        // The goal region: entering along the designed axis, against the opening.
-        const Eigen::Vector3d opening = expect().openings.at(ae.goalPlace);
-        EXPECT_LT((q->region.into + opening).norm(), 1e-6);
-        bool against = false;
-        for (const auto &c : q->constraints)
-            if (c.relation == "against" && c.element == "pointing_direction")
+            const ActionExpectation &ae = expect.actions[a];
+            SCOPED_TRACE(ae.id);
+            ASSERT_EQ(exp.actions[a].id, ae.id);
+            auto si = makeSpaceInformation(*env, exp.actions[a].object);
+            QueryConstructor ppqc(*env, kb);
+            PathPlanningQueryPtr q;
+            std::string refusal;
+            try
             {
-                against = true;
-                EXPECT_LT((c.worldVector + opening).norm(), 1e-6) << "Against must point the object into the hole";
+                q = ppqc.construct(exp.actions[a], si, 1);
             }
-        EXPECT_TRUE(against);
-
-        // The coarse plan crosses the designed places, and the rules call the designed number of them narrow.
-        const auto crossed = crossedPlaces(*env, *q);
-        EXPECT_EQ(crossed, ae.places);
-        EXPECT_EQ(q->startPlaceIndex, placeIndex(env->scene(), ae.places.front()));
-        int narrow = 0;
-        for (const auto &p : crossed)
-            narrow += q->placeComplexity.count(p) && q->placeComplexity.at(p) == "narrow" ? 1 : 0;
-        EXPECT_EQ(narrow, ae.narrow);
-
-        // Every border on the path that opens a hole faces along that hole's axis.
-        for (int b : q->topologicalPath)
-        {
-            if (b < 0)
+            catch (const InputError &e)
+            {
+                refusal = e.what();
+            }
+            if (!ae.knownDefect.empty())
+            {
+                EXPECT_THAT(refusal, ::testing::ContainsRegex(ae.knownDefect))
+                    << "the action is no longer refused as recorded: if it now constructs, the known defect is fixed; "
+                       "remove knownDefect so that the full checks run";
                 continue;
-            const Border &border = env->freeSpace().borders()[b];
-            if (!border.opening)
-                continue;
-            const Place &hole = env->scene().places[border.placeB];
-            EXPECT_NEAR(std::abs(border.normal.dot(hole.openingDirection())), 1.0, 1e-9) << border.name;
+            }
+            ASSERT_TRUE(q) << "refused: " << refusal;
+            EXPECT_EQ(q->goalPlace, ae.goalPlace);
+            const Place *goal = env->scene().place(ae.goalPlace);
+            ASSERT_NE(goal, nullptr);
+
+            // The goal region: entering along the designed axis, against the opening.
+            const Eigen::Vector3d opening = expect.openings.at(ae.goalPlace);
+            EXPECT_LT((q->region.into + opening).norm(), 1e-6);
+            bool against = false;
+            for (const auto &c : q->constraints)
+                if (c.relation == "against" && c.element == "pointing_direction")
+                {
+                    against = true;
+                    EXPECT_LT((c.worldVector + opening).norm(), 1e-6) << "Against must point the object into the hole";
+                }
+            EXPECT_TRUE(against);
+
+            // The coarse plan crosses the designed places, and the rules call the designed number of them narrow.
+            const auto crossed = crossedPlaces(*env, *q);
+            EXPECT_EQ(crossed, ae.places);
+            EXPECT_EQ(q->startPlaceIndex, placeIndex(env->scene(), ae.places.front()));
+            int narrow = 0;
+            for (const auto &p : crossed)
+                narrow += q->placeComplexity.count(p) && q->placeComplexity.at(p) == "narrow" ? 1 : 0;
+            EXPECT_EQ(narrow, ae.narrow);
+
+            // Every border on the path that opens a hole faces along that hole's axis.
+            for (int b : q->topologicalPath)
+            {
+                if (b < 0)
+                    continue;
+                const Border &border = env->freeSpace().borders()[b];
+                if (!border.opening)
+                    continue;
+                const Place &hole = env->scene().places[border.placeB];
+                EXPECT_NEAR(std::abs(border.normal.dot(hole.openingDirection())), 1.0, 1e-9) << border.name;
+            }
+
+            // The query has a collision-free start and a goal that yields valid goal states.
+            ASSERT_EQ(q->getStartStateCount(), 1u);
+            EXPECT_TRUE(si->isValid(q->getStartState(0)));
+            ob::ScopedState<> g(si);
+            EXPECT_TRUE(q->getGoal()->as<InsertionGoal>()->sampleValid(g.get(), 200));
+            EXPECT_TRUE(q->getGoal()->isSatisfied(g.get()));
         }
+    }
+} // namespace
 
-        // The query has a collision-free start and a goal that yields valid goal states.
-        ASSERT_EQ(q->getStartStateCount(), 1u);
-        EXPECT_TRUE(si->isValid(q->getStartState(0)));
-        ob::ScopedState<> g(si);
-        EXPECT_TRUE(q->getGoal()->as<InsertionGoal>()->sampleValid(g.get(), 200));
-        EXPECT_TRUE(q->getGoal()->isSatisfied(g.get()));
+TEST_P(GeneralityScene, MatchesItsDesign)
+{
+    {
+        SCOPED_TRACE("hole axes and clearances");
+        checkHoleAxesAndClearances(expect(), scenePath());
+    }
+    {
+        SCOPED_TRACE("the queries of " + experimentPath());
+        checkQueries(expect(), experimentPath(), scenePath());
+    }
+    if (expect().property)
+    {
+        SCOPED_TRACE("the scene's own property");
+        expect().property();
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Suite, GeneralityScene, ::testing::Range<std::size_t>(0, expectations().size()),
-                         [](const ::testing::TestParamInfo<std::size_t> &info) {
-                             return expectations()[info.param].name;
-                         });
+                         [](const ::testing::TestParamInfo<std::size_t> &info)
+                         { return expectations()[info.param].name; });
 
-// What makes some scenes what they are, beyond holes and clearances.
-TEST(GeneralitySuite, LongThinRodIsAtLeastFifteenTimesItsWidth)
+// What makes some scenes what they are, beyond holes and clearances (SceneExpectation::property).
+namespace
 {
-    const auto env = Environment::load(source("scenes/generality/long_thin/scene.yaml"));
-    const RigidBody *rod = env->scene().body("rod");
-    ASSERT_NE(rod, nullptr);
-    ASSERT_TRUE(rod->section);
-    EXPECT_GE(rod->length / rod->section->minWidth(), 15.0);
-}
-
-TEST(GeneralitySuite, DeepHoleIsTenTimesAsDeepAsWide)
-{
-    const auto env = Environment::load(source("scenes/generality/deep_hole/scene.yaml"));
-    const Place *shaft = env->scene().place("SHAFT");
-    ASSERT_NE(shaft, nullptr);
-    EXPECT_GE((shaft->zMax - shaft->zMin) / shaft->section->minWidth(), 10.0);
-    // The goal region reaches deep into it: the object is long enough.
-    const RigidBody *bar = env->scene().body("bar");
-    EXPECT_GE(bar->length, shaft->zMax - shaft->zMin);
-}
-
-TEST(GeneralitySuite, CornerHoleIsNearTheWorkspaceBoundary)
-{
-    const auto env = Environment::load(source("scenes/generality/workspace_boundary/scene.yaml"));
-    const Place *hole = env->scene().place("H_CORNER");
-    ASSERT_NE(hole, nullptr);
-    const Eigen::AlignedBox3d &ws = env->scene().workspace;
-    const Eigen::Vector3d c = hole->openingCenter();
-    // Distance from the opening's centre to the nearest side wall and to the ceiling.
-    const double side = std::min({ws.max().x() - c.x(), c.x() - ws.min().x(), ws.max().y() - c.y(), c.y() - ws.min().y()});
-    EXPECT_LE(side, 0.02);
-    EXPECT_LE(ws.max().z() - c.z(), 0.08);
-}
-
-TEST(GeneralitySuite, OtherMovableBodiesAreObstacles)
-{
-    // While one movable body is planned, the others stay at their scene poses and block it.
-    const auto env = Environment::load(source("scenes/generality/several_movables/scene.yaml"));
-    const auto movable = env->scene().movableBodies();
-    ASSERT_GE(movable.size(), 4u);
-    for (const auto &moving : movable)
+    void longThinRodIsAtLeastFifteenTimesItsWidth()
     {
-        const auto world = env->collisionWorld(moving);
-        EXPECT_TRUE(world->isValid(env->scene().body(moving)->pose)) << moving;
-        for (const auto &other : movable)
+        const auto env = environment(source("scenes/generality/long_thin/scene.yaml"));
+        const RigidBody *rod = env->scene().body("rod");
+        ASSERT_NE(rod, nullptr);
+        ASSERT_TRUE(rod->section);
+        EXPECT_GE(rod->length / rod->section->minWidth(), 15.0);
+    }
+
+    void deepHoleIsTenTimesAsDeepAsWide()
+    {
+        const auto env = environment(source("scenes/generality/deep_hole/scene.yaml"));
+        const Place *shaft = env->scene().place("SHAFT");
+        ASSERT_NE(shaft, nullptr);
+        EXPECT_GE((shaft->zMax - shaft->zMin) / shaft->section->minWidth(), 10.0);
+        // The goal region reaches deep into it: the object is long enough.
+        const RigidBody *bar = env->scene().body("bar");
+        EXPECT_GE(bar->length, shaft->zMax - shaft->zMin);
+    }
+
+    void cornerHoleIsNearTheWorkspaceBoundary()
+    {
+        const auto env = environment(source("scenes/generality/workspace_boundary/scene.yaml"));
+        const Place *hole = env->scene().place("H_CORNER");
+        ASSERT_NE(hole, nullptr);
+        const Eigen::AlignedBox3d &ws = env->scene().workspace;
+        const Eigen::Vector3d c = hole->openingCenter();
+        // Distance from the opening's centre to the nearest side wall and to the ceiling.
+        const double side =
+            std::min({ws.max().x() - c.x(), c.x() - ws.min().x(), ws.max().y() - c.y(), c.y() - ws.min().y()});
+        EXPECT_LE(side, 0.02);
+        EXPECT_LE(ws.max().z() - c.z(), 0.08);
+    }
+
+    void otherMovableBodiesAreObstacles()
+    {
+        // While one movable body is planned, the others stay at their scene poses and block it.
+        const auto env = environment(source("scenes/generality/several_movables/scene.yaml"));
+        const auto movable = env->scene().movableBodies();
+        ASSERT_GE(movable.size(), 4u);
+        for (const auto &moving : movable)
         {
-            if (other == moving)
-                continue;
-            EXPECT_FALSE(world->isValid(env->scene().body(other)->pose)) << moving << " at the pose of " << other;
+            const auto world = env->collisionWorld(moving);
+            EXPECT_TRUE(world->isValid(env->scene().body(moving)->pose)) << moving;
+            for (const auto &other : movable)
+            {
+                if (other == moving)
+                    continue;
+                EXPECT_FALSE(world->isValid(env->scene().body(other)->pose)) << moving << " at the pose of " << other;
+            }
         }
     }
-}
 
-TEST(GeneralitySuite, EnclosureStartIsInsideTheRoomAndTheWindowIsItsOnlyWayOut)
-{
-    const auto env = Environment::load(source("scenes/generality/enclosure_window/scene.yaml"));
-    const Scene &scene = env->scene();
-    const int room = placeIndex(scene, "ROOM");
-    ASSERT_GE(room, 0);
-    EXPECT_EQ(env->freeSpace().placeAt(scene.body("hex")->pose.translation()), room);
-    // The room touches only the window: no octree border joins it to the outside.
-    for (int b : env->freeSpace().bordersOf(room))
+    void enclosureStartIsInsideTheRoomAndTheWindowIsItsOnlyWayOut()
     {
-        const Border &border = env->freeSpace().borders()[b];
-        const int other = border.placeA == room ? border.placeB : border.placeA;
-        EXPECT_EQ(scene.places[other].name, "WINDOW") << border.name;
+        const auto env = environment(source("scenes/generality/enclosure_window/scene.yaml"));
+        const Scene &scene = env->scene();
+        const int room = placeIndex(scene, "ROOM");
+        ASSERT_GE(room, 0);
+        EXPECT_EQ(env->freeSpace().placeAt(scene.body("hex")->pose.translation()), room);
+        // The room touches only the window: no octree border joins it to the outside.
+        for (int b : env->freeSpace().bordersOf(room))
+        {
+            const Border &border = env->freeSpace().borders()[b];
+            const int other = border.placeA == room ? border.placeB : border.placeA;
+            EXPECT_EQ(scene.places[other].name, "WINDOW") << border.name;
+        }
     }
-}
+} // namespace
