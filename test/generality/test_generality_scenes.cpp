@@ -86,12 +86,6 @@ namespace
         return 2.0 * r * std::cos(kPi / n);
     }
 
-    /** The refusal issue 12 reports for a rotated section: the goal orientation misses the hole's roll. */
-    std::string rotatedGoalRefusal(const std::string &body, const std::string &place)
-    {
-        return "no collision-free goal configuration of " + body + " in " + place;
-    }
-
     const std::vector<SceneExpectation> &expectations()
     {
         static const std::vector<SceneExpectation> all = {
@@ -110,8 +104,8 @@ namespace
             {"rotated_12gon",
              {{"P2", kUp}},
              {{"p12", "P2", 0.012, evenWidth(0.012, 12)}},
-             {{"insert_p12", "P2", {"P1", "P2"}, 1, rotatedGoalRefusal("p12", "P2")}},
-             {"p12/P2"}},
+             {{"insert_p12", "P2", {"P1", "P2"}, 1, ""}},
+             {}},
             {"rotated_sections",
              {{"P_TRI", kUp}, {"P_RECT", kUp}, {"P_HEX", kUp}, {"P_POLY", kUp}},
              {{"tri", "P_TRI", 0.06, 0.024},
@@ -120,11 +114,11 @@ namespace
               // 3 % as offset, 2.948 % once each polygon is centred on its own area centroid (the loader's
               // convention; the two centroids are 16.4 um apart), computed outside the library.
               {"poly", "P_POLY", 0.029478, 0.0240333}},
-             {{"insert_tri", "P_TRI", {"P1", "P_TRI"}, 1, rotatedGoalRefusal("tri", "P_TRI")},
-              {"insert_rect", "P_RECT", {"P1", "P_RECT"}, 1, rotatedGoalRefusal("rect", "P_RECT")},
+             {{"insert_tri", "P_TRI", {"P1", "P_TRI"}, 1, ""},
+              {"insert_rect", "P_RECT", {"P1", "P_RECT"}, 1, ""},
               {"insert_hex", "P_HEX", {"P1", "P_HEX"}, 1, ""},
-              {"insert_poly", "P_POLY", {"P1", "P_POLY"}, 1, rotatedGoalRefusal("poly", "P_POLY")}},
-             {"tri/P_TRI", "rect/P_RECT", "hex/P_HEX", "poly/P_POLY"}},
+              {"insert_poly", "P_POLY", {"P1", "P_POLY"}, 1, ""}},
+             {}},
             {"cluttered_sorter",
              {{"P2", kUp}, {"P3", kUp}, {"P4", kUp}, {"P5", kUp}},
              {{"O2", "P2", 0.03, evenWidth(0.015, 32)},

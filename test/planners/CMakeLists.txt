@@ -3,3 +3,4 @@ ompl_semantic_add_test(planners_test_plan_cli test_plan_cli.cpp ompl_semantic::o
 target_compile_definitions(planners_test_plan_cli PRIVATE OMPL_SEMANTIC_CLI="$<TARGET_FILE:ompl-semantic>")
 add_dependencies(planners_test_plan_cli ompl-semantic)
 ompl_semantic_add_test(planners_test_sections test_sections.cpp ompl_semantic::ompl_semantic)
+ompl_semantic_add_test(planners_test_passages test_passages.cpp ompl_semantic::ompl_semantic)

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
@@ -169,10 +170,12 @@ TEST(Strategies, GTFailsAtTheNarrowOpeningAndSaysWhere)
     planner->setProblemDefinition(q);
     planner->setup();
     const auto status = planner->solve(ob::timedPlannerTerminationCondition(2.0));
-    if (status == ob::PlannerStatus::EXACT_SOLUTION)
-        GTEST_SKIP() << "GT got lucky";
+    // Without orientation knowledge a key configuration at the 1.85 % triangular opening is a configuration of
+    // random orientation, half inside the hole: GT searches for one until its time is up, and says so.
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
     ASSERT_FALSE(planner->stepReports().empty());
-    EXPECT_THAT(planner->stepReports().back(), ::testing::HasSubstr("B_P1_P5"));
+    EXPECT_THAT(planner->stepReports().back(),
+                ::testing::ContainsRegex("no collision-free configuration found at border B_P1_P5 in [0-9]+ tries \\(time limit\\)"));
 }
 
 TEST(Strategies, EveryStrategyRunsInsideOmplBenchmark)
@@ -183,18 +186,25 @@ TEST(Strategies, EveryStrategyRunsInsideOmplBenchmark)
     ompl::tools::Benchmark bench(setup, "strategies");
     for (const char *s : {"G", "GT", "GTS", "GO", "GTO"})
         bench.addPlanner(allocateStrategy(s, si, f.env));
-    ompl::tools::Benchmark::Request req(2.0, 1024.0, 1);
+    ompl::tools::Benchmark::Request req(4.0, 1024.0, 1);
     req.displayProgress = false;
     req.saveConsoleOutput = false;
     req.simplify = false;
     bench.benchmark(req);
     const auto &results = bench.getRecordedExperimentData();
     ASSERT_EQ(results.planners.size(), 5u);
+    // The cuboid's 2 % hole: plain RRT and the topological strategies without orientation knowledge do not get
+    // in within 4 s (0 of 20 in 60 s in the shipped campaign); the funnel does.
+    const std::map<std::string, std::string> solved = {{"geometric_G", "0"}, {"geometric_GT", "0"}, {"geometric_GTS", "0"},
+                                                       {"geometric_GO", "1"}, {"geometric_GTO", "1"}};
     for (const auto &p : results.planners)
     {
         ASSERT_EQ(p.runs.size(), 1u) << p.name;
         EXPECT_TRUE(p.runs[0].count("samples INTEGER")) << p.name;
         EXPECT_TRUE(p.runs[0].count("collision checks INTEGER")) << p.name;
+        EXPECT_TRUE(p.runs[0].count("inner planner steps INTEGER") || p.name == "geometric_GT" || p.name == "geometric_GTS")
+            << p.name;
+        EXPECT_EQ(p.runs[0].at("solved BOOLEAN"), solved.at(p.name)) << p.name;
     }
     // GTO solves the cuboid in its hole.
     const auto &gto = results.planners.back().runs[0];
