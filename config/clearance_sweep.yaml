@@ -18,10 +18,11 @@ campaign:
   time: 60
   memory: 4096
   seed: 1
+  # The paper's strategies run RRT inside (the library's default inner planner is RRTConnect).
   planners:
-    - {strategy: G}
-    - {strategy: GO}
-    - {strategy: GTO}
+    - {strategy: G, params: {inner_planner: RRT}}
+    - {strategy: GO, params: {inner_planner: RRT}}
+    - {strategy: GTO, params: {inner_planner: RRT}}
     - {planner: RRT}
     - {planner: RRTConnect}
     - {planner: KPIECE1}

@@ -11,12 +11,13 @@ campaign:
   time: 60
   memory: 4096
   seed: 1
+  # The paper's strategies run RRT inside (the library's default inner planner is RRTConnect).
   planners:
-    - {strategy: G}
-    - {strategy: GT}
-    - {strategy: GTS}
-    - {strategy: GO}
-    - {strategy: GTO}
+    - {strategy: G, params: {inner_planner: RRT}}
+    - {strategy: GT, params: {inner_planner: RRT}}
+    - {strategy: GTS, params: {inner_planner: RRT}}
+    - {strategy: GO, params: {inner_planner: RRT}}
+    - {strategy: GTO, params: {inner_planner: RRT}}
     - {planner: RRTConnect}
     - {planner: KPIECE1}
     # BIT* runs with ompl_semantic::BoundedInformedPathLength as its objective (planners/OmplQuirks.h): OMPL

@@ -7,7 +7,7 @@ actions:
   - {id: insert_o3, identity: insert, object: O3, reference: O1, constraints: [shape_aligned]}
   - {id: insert_o4, identity: insert, object: O4, reference: O1, constraints: [shape_aligned]}
   - {id: insert_o5, identity: insert, object: O5, reference: O1, constraints: [shape_aligned]}
-planning: {strategy: GTO, planner: RRT, time: 60, seed: 1}
+planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}
 campaign:
   runs: 20
   time: 60
@@ -16,7 +16,7 @@ campaign:
   planners:
     - {strategy: GTO}
     - {strategy: GO}
-    - {strategy: G}
+    - {strategy: G, params: {inner_planner: RRT}}   # the paper's G: plain RRT (RRTConnect alone is below)
     - {strategy: GT}
     - {strategy: GTS}
     - {planner: RRTConnect}

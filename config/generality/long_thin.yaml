@@ -3,7 +3,7 @@
 scene: ../../scenes/generality/long_thin/scene.yaml
 actions:
   - {id: insert_rod, identity: insert, object: rod, reference: holder, constraints: [shape_aligned]}
-planning: {strategy: GTO, planner: RRT, time: 60, seed: 1}
+planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}
 campaign:
   runs: 20
   time: 60
@@ -12,7 +12,7 @@ campaign:
   planners:
     - {strategy: GTO}
     - {strategy: GO}
-    - {strategy: G}
+    - {strategy: G, params: {inner_planner: RRT}}   # the paper's G: plain RRT (RRTConnect alone is below)
     - {strategy: GT}
     - {strategy: GTS}
     - {planner: RRTConnect}

@@ -8,7 +8,7 @@ actions:
   - {id: insert_rect, identity: insert, object: rect, reference: block, constraints: [shape_aligned]}
   - {id: insert_hex, identity: insert, object: hex, reference: block, constraints: [shape_aligned]}
   - {id: insert_poly, identity: insert, object: poly, reference: block, constraints: [shape_aligned]}
-planning: {strategy: GTO, planner: RRT, time: 60, seed: 1}
+planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}
 campaign:
   runs: 20
   time: 60
@@ -17,7 +17,7 @@ campaign:
   planners:
     - {strategy: GTO}
     - {strategy: GO}
-    - {strategy: G}
+    - {strategy: G, params: {inner_planner: RRT}}   # the paper's G: plain RRT (RRTConnect alone is below)
     - {strategy: GT}
     - {strategy: GTS}
     - {planner: RRTConnect}

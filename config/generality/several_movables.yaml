@@ -6,7 +6,7 @@ actions:
   - {id: insert_cyl, identity: insert, object: cyl, reference: rack, constraints: [shape_aligned]}
   - {id: insert_sq, identity: insert, object: sq, reference: rack, constraints: [shape_aligned]}
   - {id: insert_hex, identity: insert, object: hex, reference: rack, constraints: [shape_aligned]}
-planning: {strategy: GTO, planner: RRT, time: 60, seed: 1}
+planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}
 campaign:
   runs: 20
   time: 60
@@ -15,7 +15,7 @@ campaign:
   planners:
     - {strategy: GTO}
     - {strategy: GO}
-    - {strategy: G}
+    - {strategy: G, params: {inner_planner: RRT}}   # the paper's G: plain RRT (RRTConnect alone is below)
     - {strategy: GT}
     - {strategy: GTS}
     - {planner: RRTConnect}

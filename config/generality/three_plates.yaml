@@ -4,7 +4,7 @@
 scene: ../../scenes/generality/three_plates/scene.yaml
 actions:
   - {id: insert_peg, identity: insert, object: peg, reference: base, constraints: [shape_aligned]}
-planning: {strategy: GTO, planner: RRT, time: 60, seed: 1}
+planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}
 campaign:
   runs: 20
   time: 60
@@ -13,7 +13,7 @@ campaign:
   planners:
     - {strategy: GTO}
     - {strategy: GO}
-    - {strategy: G}
+    - {strategy: G, params: {inner_planner: RRT}}   # the paper's G: plain RRT (RRTConnect alone is below)
     - {strategy: GT}
     - {strategy: GTS}
     - {planner: RRTConnect}

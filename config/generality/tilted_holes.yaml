@@ -5,7 +5,7 @@ scene: ../../scenes/generality/tilted_holes/scene.yaml
 actions:
   - {id: insert_box_peg, identity: insert, object: box_peg, reference: block_a, constraints: [shape_aligned]}
   - {id: insert_cyl_peg, identity: insert, object: cyl_peg, reference: block_b, constraints: [shape_aligned]}
-planning: {strategy: GTO, planner: RRT, time: 60, seed: 1}
+planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}
 campaign:
   runs: 20
   time: 60
@@ -14,7 +14,7 @@ campaign:
   planners:
     - {strategy: GTO}
     - {strategy: GO}
-    - {strategy: G}
+    - {strategy: G, params: {inner_planner: RRT}}   # the paper's G: plain RRT (RRTConnect alone is below)
     - {strategy: GT}
     - {strategy: GTS}
     - {planner: RRTConnect}

@@ -105,7 +105,7 @@ namespace ompl_semantic
         {
             MapReader p(path, top.required("planning"), "planning");
             e.strategy = p.oneOf("strategy", {"G", "GT", "GTS", "GO", "GTO"}, "GTO");
-            e.planner = p.name("planner", "RRT");
+            e.planner = p.name("planner", "RRTConnect");
             e.time = p.positive("time", 60.0);
             const double seed = p.number("seed", 1);
             if (seed < 0 || seed > 4294967295.0 || seed != std::floor(seed))

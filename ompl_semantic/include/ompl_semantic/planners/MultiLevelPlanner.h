@@ -102,7 +102,7 @@ namespace ompl_semantic
 
         std::shared_ptr<const Environment> env_;
         StrategyOptions options_;
-        std::string inner_ = "RRT";
+        std::string inner_ = "RRTConnect";  ///< a step's goal is one key configuration: two trees (issue 12's sweep); RRT is the paper's
         double range_ = 0.0;
         double goalBias_ = 0.05;
         double funnelRadius_ = 0.0;  ///< 0: four times the body's radius (funnelSpecFor)

@@ -38,7 +38,7 @@ namespace ompl_semantic
         std::vector<ActionSpec> actions;
         std::vector<std::string> knowledge;  ///< extra knowledge files (the shipped ones are always loaded)
         std::string strategy = "GTO";
-        std::string planner = "RRT";
+        std::string planner = "RRTConnect";
         double time = 60.0;
         std::uint32_t seed = 1;
     };
