@@ -2,12 +2,14 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
 #include "ompl_semantic/environment/Environment.h"
+#include "ompl_semantic/query/QueryConstructor.h"
 
 namespace ompl_semantic::cli
 {
@@ -59,6 +61,17 @@ namespace ompl_semantic::cli
         const auto env = Environment::load(scenePath);
         const Scene &scene = env->scene();
         const FreeSpace &fs = env->freeSpace();
+        // What the rules conclude of each place (complexity), with the annotations of the scene winning.
+        const datalog::KnowledgeBase kb = buildKnowledge(*env, {});
+        std::map<std::string, std::string> complexity;
+        for (const auto &a : kb.query("complexity(?p, ?c)"))
+            complexity[a[0].second.str()] = a[1].second.str();
+        auto complexityOf = [&](const Place &p) -> std::string {
+            if (p.complexity)
+                return *p.complexity + " (annotated)";
+            auto it = complexity.find(p.name);
+            return it == complexity.end() ? std::string("unknown (no rule concludes)") : it->second + " (inferred)";
+        };
 
         nlohmann::json j;
         j["scene"] = scene.name;
@@ -93,7 +106,9 @@ namespace ompl_semantic::cli
                                  {"kind", kindName(p.kind)},
                                  {"cells", fs.placeCells(static_cast<int>(i)).size()},
                                  {"volume", fs.placeVolume(static_cast<int>(i))},
-                                 {"complexity", p.complexity ? *p.complexity : "unset"}};
+                                 {"complexity", p.complexity ? *p.complexity
+                                                             : complexity.count(p.name) ? complexity.at(p.name) : "unknown"},
+                                 {"complexity_source", p.complexity ? "annotated" : complexity.count(p.name) ? "inferred" : "none"}};
             if (p.congestion)
                 jp["congestion"] = *p.congestion;
             if (!p.shape.empty())
@@ -163,7 +178,7 @@ namespace ompl_semantic::cli
             std::string where = p.kind == Place::Kind::Hole ? "hole " + p.hole + " of " + p.body : kindName(p.kind);
             std::printf("  %-6s %-26s %6zu cells  %.3e m^3  complexity %s%s%s\n", p.name.c_str(), where.c_str(),
                         fs.placeCells(static_cast<int>(i)).size(), fs.placeVolume(static_cast<int>(i)),
-                        p.complexity ? p.complexity->c_str() : "unset", p.shape.empty() ? "" : "  shape ",
+                        complexityOf(p).c_str(), p.shape.empty() ? "" : "  shape ",
                         p.shape.c_str());
         }
         std::cout << "\nborders (" << fs.borders().size() << ")\n";
