@@ -1,5 +1,6 @@
 // Checks (unknown predicates, arity, types, safety, stratification), compilation to join plans,
 // semi-naive evaluation, constraints, cardinality checks, queries and proofs.
+#include <filesystem>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -2048,6 +2049,9 @@ namespace ompl_semantic::datalog
         if (const char *e = std::getenv("OMPL_SEMANTIC_KNOWLEDGE"))
             if (*e)
                 return e;
-        return OMPL_SEMANTIC_KNOWLEDGE_DIR;
+        std::error_code ec;
+        if (std::filesystem::is_directory(OMPL_SEMANTIC_KNOWLEDGE_DIR, ec))
+            return OMPL_SEMANTIC_KNOWLEDGE_DIR;
+        return OMPL_SEMANTIC_INSTALLED_KNOWLEDGE_DIR;
     }
 }  // namespace ompl_semantic::datalog

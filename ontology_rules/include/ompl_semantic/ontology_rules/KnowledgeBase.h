@@ -130,8 +130,10 @@ namespace ompl_semantic::datalog
         std::unique_ptr<Impl> impl_;
     };
 
-    /** \brief The directory of the shipped knowledge files: $OMPL_SEMANTIC_KNOWLEDGE if set, else the
-        compile-time OMPL_SEMANTIC_KNOWLEDGE_DIR. */
+    /** \brief The directory of the shipped knowledge files: $OMPL_SEMANTIC_KNOWLEDGE if set; else the source
+        tree's knowledge/ the library was built from, if it still exists; else where `cmake --install` puts it
+        (DATADIR/ompl_semantic/knowledge under the install prefix configured at build time). A package installed
+        with another --prefix and without its source tree needs $OMPL_SEMANTIC_KNOWLEDGE. */
     std::string shippedKnowledgeDir();
 
     /** \brief Formats a proof tree as indented text (what why() returns). */
