@@ -495,29 +495,37 @@ TEST(MeshFileErrors, NoTriangles)
 
 TEST(MeshFileErrors, NonFiniteVertex)
 {
+    // assimp 5.2 reads "nan" and "inf" as non-finite numbers; the loader refuses them, naming the file and the vertex.
     ScratchDir dir;
-    const std::string p = dir.write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
-    try
+    for (const char *bad : {"nan", "inf", "-inf"})
     {
-        loadMeshFile(p);
-        // assimp may parse "nan" as 0; then the mesh is merely a triangle.
-    }
-    catch (const InputError &e)
-    {
-        EXPECT_THAT(e.what(), HasSubstr(p));
+        const std::string p = dir.write(std::string(bad[0] == '-' ? "minf" : bad) + ".obj",
+                                        std::string("v 0 0 0\nv ") + bad + " 0 0\nv 0 1 0\nf 1 2 3\n");
+        try
+        {
+            loadMeshFile(p);
+            ADD_FAILURE() << "a vertex with " << bad << " was accepted";
+        }
+        catch (const InputError &e)
+        {
+            EXPECT_THAT(e.what(), HasSubstr(p + ": mesh vertex 2 has a NaN or infinite coordinate"));
+        }
     }
 }
 
 TEST(ParametricSolidErrors, SectionBelowWeldTolerance)
 {
+    // A section smaller than the welding tolerance cannot be built into a solid: it is refused when the section is
+    // made, before any mesh exists (the scene loader turns this into a located error).
     try
     {
-        const TriangleMesh m = makePrism(Section2D::circle(1e-12, 16), 0.04);
-        EXPECT_TRUE(m.isWatertight());
-        EXPECT_EQ(m.degenerateTriangles(), 0u);
+        Section2D::circle(1e-12, 16);
+        ADD_FAILURE() << "a 1e-12 m circle was accepted";
     }
-    catch (const std::invalid_argument &)
+    catch (const std::invalid_argument &e)
     {
-        SUCCEED();
+        EXPECT_THAT(e.what(), HasSubstr("at least 1e-6 m"));
     }
+    EXPECT_THROW(Section2D::regular(6, 1e-9), std::invalid_argument);
+    EXPECT_THROW(Section2D::rectangle(0.01, 1e-9), std::invalid_argument);
 }

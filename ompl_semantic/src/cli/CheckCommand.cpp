@@ -83,6 +83,23 @@ namespace ompl_semantic::cli
                 jb["function"] = b.function;
             if (!b.meshFile.empty())
                 jb["file"] = b.meshFile;
+            if (b.geometryType != "block" && !b.holes.empty())
+            {
+                jb["holes"] = nlohmann::json::array();
+                for (const auto &h : b.holes)
+                    jb["holes"].push_back({{"name", h.cut.name},
+                                           {"detected", h.detected},
+                                           {"opening", vec(h.frame.translation())},
+                                           {"opening_direction", vec(h.frame.linear().col(2))},
+                                           {"section", h.cut.section.shapeName()},
+                                           {"circumradius", h.cut.section.circumradius()},
+                                           {"min_width", h.cut.section.minWidth()},
+                                           {"through", h.cut.through},
+                                           {"depth", h.top - h.floor},
+                                           {"summary", h.summary}});
+            }
+            if (!b.featureNotes.empty())
+                jb["features"] = b.featureNotes;
             j["bodies"].push_back(jb);
         }
         j["places"] = nlohmann::json::array();
@@ -154,6 +171,14 @@ namespace ompl_semantic::cli
             std::printf("  %-10s %-12s %-16s %-8s %6zu triangles  volume %.3e m^3%s\n", b.name.c_str(),
                         b.className.c_str(), b.shape.c_str(), b.movable ? "movable" : "fixed", b.mesh.triangles.size(),
                         b.mesh.volume(), b.mesh.isWatertight() ? "" : "  (not watertight)");
+        for (const auto &b : scene.bodies)
+        {
+            if (b.geometryType != "block")
+                for (const auto &h : b.holes)
+                    std::printf("  %s hole %s\n", b.name.c_str(), h.summary.c_str());
+            for (const auto &n : b.featureNotes)
+                std::printf("  %s %s\n", b.name.c_str(), n.c_str());
+        }
         std::cout << "\nfree space: octree to depth " << fs.maxDepth() << ": " << fs.count(Cell::State::Free) << " free, "
                   << fs.count(Cell::State::Occupied) << " occupied, " << fs.count(Cell::State::Mixed) << " mixed cells\n";
         std::cout << "\nplaces (" << scene.places.size() << ")\n";

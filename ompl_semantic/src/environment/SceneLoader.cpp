@@ -1,11 +1,13 @@
 #include "ompl_semantic/environment/Scene.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
 #include "ompl_semantic/environment/YamlReader.h"
+#include "ompl_semantic/features/Features.h"
 
 namespace ompl_semantic
 {
@@ -105,6 +107,160 @@ namespace ompl_semantic
             if (r.has("symmetric_vector"))
                 e.symmetricVector = r.unitVec3("symmetric_vector");
             r.finish();
+        }
+
+        /** The hole of a mesh as a HoleInfo, the same structure as a block's hole, in its own frame. */
+        HoleInfo meshHoleInfo(const std::string &name, const Section2D &section, double rotation, const Eigen::Isometry3d &frame,
+                              double depth, bool through)
+        {
+            HoleInfo info;
+            info.cut.name = name;
+            info.cut.section = section;
+            info.cut.center = Eigen::Vector2d::Zero();
+            info.cut.depth = depth;
+            info.cut.through = through;
+            info.top = 0.0;
+            info.floor = -depth;
+            info.rotation = rotation;
+            info.frame = frame;
+            return info;
+        }
+
+        /** `holes:` of a non-block body: `detect`, or a list of declared holes verified against the mesh. */
+        void readMeshHoles(const std::string &file, MapReader &r, RigidBody &b)
+        {
+            YAML::Node hs = r.optional("holes");
+            if (!hs)
+                return;
+            const std::string what = "body '" + b.name + "': geometry";
+            if (hs.IsScalar())
+            {
+                const std::string mode = toName(file, hs, what + ": 'holes'");
+                if (mode != "detect")
+                    r.fail(hs, "'holes' must be 'detect' or a list of holes, got '" + mode + "'");
+                std::vector<features::HoleFeature> found;
+                try
+                {
+                    found = features::detectHoles(b.mesh);
+                }
+                catch (const features::FeatureError &e)
+                {
+                    r.fail(hs, std::string("holes: detect: ") + e.what());
+                }
+                for (const auto &h : found)
+                {
+                    if (h.section.kind == features::SectionFit::Kind::NonConvex)
+                    {
+                        b.featureNotes.push_back(h.describe() + " (non-convex: not a place, the model's sections are convex)");
+                        continue;
+                    }
+                    HoleInfo info = meshHoleInfo(h.name, h.section.toSection2D(), h.section.rotation, h.frame, h.depth, h.through);
+                    info.detected = true;
+                    info.summary = h.describe();
+                    b.holes.push_back(info);
+                }
+                if (b.holes.empty())
+                    r.fail(hs, "holes: detect found no prismatic hole in the mesh" +
+                                   (b.featureNotes.empty() ? std::string() : " that the model can use (" + b.featureNotes[0] + ")"));
+                return;
+            }
+            if (!hs.IsSequence())
+                r.fail(hs, "'holes' must be 'detect' or a list of holes");
+            std::set<std::string> names;
+            for (std::size_t i = 0; i < hs.size(); ++i)
+            {
+                MapReader h(file, hs[i], what + ": hole " + std::to_string(i + 1));
+                YAML::Node nn = h.required("name");
+                const std::string name = h.name("name");
+                if (!names.insert(name).second)
+                    throw InputError(locationOf(file, nn), what + ": two holes are named '" + name + "'");
+                const std::string hw = "body '" + b.name + "': hole '" + name + "'";
+                YAML::Node atNode = h.required("at");
+                const Eigen::Vector3d at = toVec3(file, atNode, hw + ": 'at'");
+                const Eigen::Vector3d into = h.unitVec3("direction");
+                MapReader sec(file, h.required("section"), hw + ": section");
+                double rotation = 0.0;
+                if (sec.has("rotation"))
+                    rotation = sec.number("rotation");
+                Section2D section = readSection(sec, sec.what());
+                if (section.kind != Section2D::Kind::Regular && rotation != 0.0)
+                    section = section.rotated(rotation);
+                sec.finish();
+                const bool through = h.boolean("through", false);
+                double depth = 0.0;
+                YAML::Node dn;
+                if (through && h.has("depth"))
+                    h.fail(h.required("depth"), "a through hole has no 'depth' (remove it, or set through: false for a blind hole)");
+                if (!through)
+                {
+                    dn = h.required("depth");
+                    depth = toNumber(file, dn, hw + ": 'depth'");
+                    if (!(depth > 0.0))
+                        h.fail(dn, "'depth' must be positive");
+                }
+                h.finish();
+                features::DeclaredHole d;
+                d.name = name;
+                d.frame = features::frameFromAxis(-into, at);
+                d.section = section;
+                d.depth = depth;
+                d.through = through;
+                try
+                {
+                    depth = features::verifyHole(b.mesh, d);
+                }
+                catch (const features::FeatureError &e)
+                {
+                    throw InputError(locationOf(file, hs[i]), "body '" + b.name + "': " + e.what());
+                }
+                HoleInfo info = meshHoleInfo(name, section, rotation, d.frame, depth, through);
+                info.summary = name + ": declared, verified against the mesh, " + (through ? "through" : "blind") +
+                               ", depth " + features::mm(depth);
+                b.holes.push_back(info);
+            }
+        }
+
+        /** Elements, section and shape of a movable mesh without `elements`, inferred from its mesh. */
+        void inferMeshPeg(const FileLocation &where, RigidBody &b)
+        {
+            features::PegFeature peg;
+            try
+            {
+                peg = features::inferPeg(b.mesh);
+            }
+            catch (const features::AmbiguousAxisError &e)
+            {
+                throw InputError(where, "body '" + b.name + "': cannot infer its elements from the mesh: " + e.what());
+            }
+            catch (const features::FeatureError &e)
+            {
+                // Not a prism-like part: it stays a plain mesh without elements, and an action that needs them says so.
+                b.featureNotes.push_back(std::string("no elements inferred: ") + e.what());
+                return;
+            }
+            b.inferredElements = true;
+            b.elements.origin = peg.origin;
+            b.elements.centralAxis = peg.axis;
+            b.elements.pointingDirection = peg.pointingDirection;
+            b.elements.symmetricVector = peg.symmetricVector;
+            b.shape = peg.shape;
+            b.length = peg.length;
+            // The environment model's sections lie in the body's xy plane, centred on its z axis.
+            const bool alongZ = std::abs(std::abs(peg.axis.z()) - 1.0) < 1e-9;
+            const bool centred = peg.origin.head<2>().norm() <= features::FeatureTolerances().length(peg.section.radius);
+            if (peg.section.kind != features::SectionFit::Kind::NonConvex && alongZ && centred)
+            {
+                b.section = peg.section.toSection2D();
+                b.sectionRotation = peg.section.rotation;
+            }
+            else
+                b.featureNotes.push_back("inferred section " + peg.section.describe() +
+                                         " is not centred on the body's z axis (or not convex): no clearance is computed for it");
+            char buf[256];
+            std::snprintf(buf, sizeof buf, "inferred peg: axis (%.4g, %.4g, %.4g), pointing (%.4g, %.4g, %.4g), length %s, ",
+                          peg.axis.x() + 0.0, peg.axis.y() + 0.0, peg.axis.z() + 0.0, peg.pointingDirection.x() + 0.0,
+                          peg.pointingDirection.y() + 0.0, peg.pointingDirection.z() + 0.0, features::mm(peg.length).c_str());
+            b.featureNotes.push_back(buf + peg.section.describe() + ", shape " + peg.shape);
         }
 
         void readGeometry(const std::string &file, const YAML::Node &node, RigidBody &b, const MeshLimits &limits)
@@ -246,6 +402,8 @@ namespace ompl_semantic
                         throw InputError(locationOf(file, fn), what + ": " + e.what());
                     }
                 }
+                if (b.geometryType != "block")
+                    readMeshHoles(file, r, b);
             }
             catch (const std::invalid_argument &e)
             {
@@ -471,6 +629,8 @@ namespace ompl_semantic
                 b.function = s.name("function", "");
                 s.finish();
             }
+            const bool inferElements = b.geometryType == "mesh" && b.movable && !r.has("elements");
+            const std::string givenShape = b.shape;  // "mesh" unless semantics: {shape} said otherwise
             if (r.has("elements"))
                 readElements(path, r.required("elements"), what, b.elements);
             r.finish();
@@ -488,6 +648,12 @@ namespace ompl_semantic
             }
             if (!insideWorkspace(scene.workspace, world))
                 throw InputError(b.where, what + ": the body lies (partly) outside the workspace");
+            if (inferElements)
+            {
+                inferMeshPeg(b.where, b);
+                if (givenShape != "mesh")
+                    b.shape = givenShape;  // semantics: {shape} wins over the inferred one
+            }
             scene.bodies.push_back(std::move(b));
         }
 
@@ -529,7 +695,7 @@ namespace ompl_semantic
                 }
                 h.finish();
                 p.kind = Place::Kind::Hole;
-                p.pose = b->pose;
+                p.pose = b->pose * info->frame;
                 p.section = info->cut.section;
                 p.sectionCenter = info->cut.center;
                 p.sectionRotation = info->rotation;

@@ -398,10 +398,10 @@ namespace ompl_semantic
                     for (std::size_t k = 0; k < l.size(); ++k)
                         if (segmentEnters(l[k], l[(k + 1) % l.size()], sec.vertices, delta))
                         {
-                            const Eigen::Vector2d p = l[k];
-                            throw FeatureError(who + ": material at depth " + mm(d) + ", " +
-                                               mm(std::max(0.0, -sec.signedDistance(p) < 0 ? sec.signedDistance(p) : 0.0)) +
-                                               " inside the declared section (the section is larger than the hole there)");
+                            // how far the material reaches into the section (at the segment's deepest end)
+                            const double reach = std::max({0.0, sec.signedDistance(l[k]), sec.signedDistance(l[(k + 1) % l.size()])});
+                            throw FeatureError(who + ": material at depth " + mm(d) + ", reaching " + mm(reach) +
+                                               " into the declared section (the section is larger than the hole there)");
                         }
                 }
             }

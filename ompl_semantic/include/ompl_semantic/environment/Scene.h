@@ -24,13 +24,18 @@ namespace ompl_semantic
         std::optional<Eigen::Vector3d> symmetricVector;
     };
 
-    /** \brief A hole of a parametric block, in the block's frame: it opens on the +z face. */
+    /** \brief A hole of a body, in the hole frame \a frame (body frame): it opens towards the frame's +z.
+        A block's holes have the identity frame (they open on its +z face); a mesh's declared or detected holes
+        have their origin at the opening centre, so that cut.center = 0 and top = 0. */
     struct HoleInfo
     {
         HoleCut cut;
-        double top = 0.0;    ///< z of the opening in the block frame
+        double top = 0.0;    ///< z of the opening in the hole frame
         double floor = 0.0;  ///< z of the bottom (the block's bottom face for a through hole)
         double rotation = 0.0;  ///< roll of the section's first vertex about z (its symmetric vector)
+        Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();  ///< hole frame in the body frame
+        bool detected = false;  ///< found by `holes: detect` rather than declared
+        std::string summary;    ///< for a mesh hole: axis, section, size and depth as measured (for `check`)
     };
 
     /** \brief The rigid-body model (paper 2.4.1): geometric layer (mesh in the body frame) and semantic layer. */
@@ -49,7 +54,11 @@ namespace ompl_semantic
         std::optional<Section2D> section;
         double length = 0.0;
         double sectionRotation = 0.0;
-        std::vector<HoleInfo> holes;  ///< for a block with holes
+        std::vector<HoleInfo> holes;  ///< a block's holes, a mesh's declared or detected holes
+        /** \brief Features found in the mesh that the model cannot use (non-convex hole sections), and how the
+            body's elements were inferred; listed by `check`. */
+        std::vector<std::string> featureNotes;
+        bool inferredElements = false;  ///< elements and shape inferred from the mesh (no `elements` given)
         std::string geometryType;    ///< box, cylinder, prism, polygon_prism, tipped_cylinder, block, mesh
         std::string meshFile;
 
