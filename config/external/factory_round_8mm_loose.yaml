@@ -1,6 +1,6 @@
 # Campaign: NVIDIA Factory round 8 mm peg into its socket, tight (gap ~0.05 mm) and loose (~0.057 mm), both
 # from their meshes alone (hole detected, peg elements inferred). Run:
-#   ompl-semantic bench config/external/factory_round_8mm.yaml --out out/factory_round_8mm
+#   ompl-semantic bench config/external/factory_round_8mm_loose.yaml --out out/factory_round_8mm_loose
 # The tight and loose pairs are two scenes, so this file plans the loose one and
 # factory_round_8mm.yaml the tight one.
 scene: ../../scenes/external/factory_round_8mm_loose.yaml

@@ -42,15 +42,20 @@ namespace ompl_semantic
                 c.sameShape = b.shape == p.shape;
                 c.width = b.section->minWidth();
                 // Compare the sections in the hole's frame: the body's section as seen when its pointing
-                // direction is against the opening (a pointing direction of +z mirrors the section).
-                Section2D inner = *b.section;
+                // direction is against the opening (a pointing direction of +z mirrors the section). Both are
+                // expressed relative to their symmetric vectors, because insertedPose() (and the goal) put the
+                // body's symmetric vector on the hole's, rolled by c.roll: the roll is then the angle between them.
+                const Eigen::Vector3d sym = b.elements.symmetricVector.value_or(
+                    Eigen::Vector3d(std::cos(b.sectionRotation), std::sin(b.sectionRotation), 0.0));
+                const double bodyAngle = std::hypot(sym.x(), sym.y()) > 1e-9 ? std::atan2(sym.y(), sym.x()) : 0.0;
+                Section2D inner = b.section->rotated(-bodyAngle);
                 if (b.elements.pointingDirection && b.elements.pointingDirection->z() > 0)
                 {
                     for (auto &v : inner.vertices)
                         v.y() = -v.y();
                     std::reverse(inner.vertices.begin(), inner.vertices.end());  // keep it counter-clockwise
                 }
-                c.section = sectionClearance(inner, *p.section, &c.roll);
+                c.section = sectionClearance(inner, p.section->rotated(-p.sectionRotation), &c.roll);
                 if (c.section > 0.0 && b.elements.pointingDirection && b.elements.symmetricVector)
                 {
                     const double depth = std::min(b.length, p.zMax - p.zMin) * 0.5;

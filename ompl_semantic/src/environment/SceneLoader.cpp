@@ -214,8 +214,18 @@ namespace ompl_semantic
                     throw InputError(locationOf(file, hs[i]), "body '" + b.name + "': " + e.what());
                 }
                 HoleInfo info = meshHoleInfo(name, section, rotation, d.frame, depth, through);
-                info.summary = name + ": declared, verified against the mesh, " + (through ? "through" : "blind") +
-                               ", depth " + features::mm(depth);
+                {
+                    const Eigen::Vector3d a = d.frame.linear().col(2), o = d.frame.translation() * 1000.0;
+                    char buf[384];
+                    std::snprintf(buf, sizeof buf,
+                                  "%s: declared and verified, axis (%.4g, %.4g, %.4g) at (%.4g, %.4g, %.4g) mm, %s "
+                                  "circumradius %s, width %s, %s, depth %s",
+                                  name.c_str(), a.x() + 0.0, a.y() + 0.0, a.z() + 0.0, o.x() + 0.0, o.y() + 0.0, o.z() + 0.0,
+                                  section.shapeName().c_str(), features::mm(section.circumradius()).c_str(),
+                                  features::mm(section.minWidth()).c_str(), through ? "through" : "blind",
+                                  features::mm(depth).c_str());
+                    info.summary = buf;
+                }
                 b.holes.push_back(info);
             }
         }
