@@ -186,6 +186,32 @@ TEST(Collision, BodyBuriedInTheWallIsInvalid)
     EXPECT_TRUE(world.isValid(pose));
 }
 
+TEST(Collision, BuriedInAnyOfSeveralBodiesIsInvalid)
+{
+    // The containment probe runs only for the obstacles whose bounding box the body's overlaps: a grain inside
+    // the sorter block's material, or inside another (movable) body, must still be caught among five bodies.
+    Scene scene = loadScene(ompl_semantic_test::sorterScene());
+    scene.bodies.push_back(makeBody("grain", makeBox({0.002, 0.002, 0.002}), {0.0, 0.0, 0.28}, true));
+    CollisionWorld world(scene, "grain");
+    const Eigen::Vector3d o2 = scene.body("O2")->pose.translation();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    for (const Eigen::Vector3d &where : {Eigen::Vector3d(0.0, 0.0, 0.03), Eigen::Vector3d(0.09, 0.09, 0.01), o2})
+    {
+        SCOPED_TRACE(where.transpose());
+        pose.translation() = where;
+        EXPECT_TRUE(world.collidingObstacle(pose).empty());
+        EXPECT_FALSE(world.isValid(pose));
+    }
+    // In a hole, above the block and beside O2: valid.
+    for (const Eigen::Vector3d &where : {Eigen::Vector3d(-0.05, -0.05, 0.03), Eigen::Vector3d(0.0, 0.0, 0.065),
+                                         Eigen::Vector3d(o2 + Eigen::Vector3d(0.0, 0.0, 0.04))})
+    {
+        SCOPED_TRACE(where.transpose());
+        pose.translation() = where;
+        EXPECT_TRUE(world.isValid(pose));
+    }
+}
+
 TEST(Collision, ObstacleInsideTheMovingBodyIsInvalid)
 {
     Scene scene = loadScene(ompl_semantic_test::penScene());

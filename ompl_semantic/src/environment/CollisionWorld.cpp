@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <ompl/base/SpaceInformation.h>
@@ -125,7 +125,6 @@ namespace ompl_semantic
             throw std::invalid_argument("no body named '" + movingBody + "' in " + scene.file);
         if (bodies.size() != scene.bodies.size())
             throw std::invalid_argument("CollisionWorld: one collision body per scene body expected");
-        manager_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
         for (std::size_t i = 0; i < scene.bodies.size(); ++i)
         {
             if (scene.bodies[i].name == movingBody)
@@ -136,28 +135,19 @@ namespace ompl_semantic
             const auto &cb = bodies[i];
             auto obj = std::make_unique<fcl::CollisionObjectd>(cb->geometry, cb->pose.linear(), cb->pose.translation());
             obj->computeAABB();
-            manager_->registerObject(obj.get());
             objects_.push_back(std::move(obj));
             obstacles_.push_back(cb);
         }
-        manager_->setup();
     }
 
-    bool CollisionWorld::buried(const Eigen::Isometry3d &pose) const
+    bool CollisionWorld::buried(std::size_t i, const Eigen::Isometry3d &pose, const Eigen::Isometry3d &inverse) const
     {
-        const Eigen::Vector3d probe = pose * movingBody_->probe;
-        const Eigen::Isometry3d inv = pose.inverse();
-        for (const auto &o : obstacles_)
-        {
-            // The moving body lies entirely inside an obstacle ...
-            if (o->inside->contains(o->inversePose * probe))
-                return true;
-            // ... or an obstacle lies entirely inside the moving body.
-            const Eigen::Vector3d q = inv * (o->pose * o->probe);
-            if (movingBody_->inside->contains(q))
-                return true;
-        }
-        return false;
+        const CollisionBody &o = *obstacles_[i];
+        // The moving body lies entirely inside the obstacle ...
+        if (o.inside->contains(o.inversePose * (pose * movingBody_->probe)))
+            return true;
+        // ... or the obstacle lies entirely inside the moving body.
+        return movingBody_->inside->contains(inverse * (o.pose * o.probe));
     }
 
     bool CollisionWorld::isValid(const Eigen::Isometry3d &pose) const
@@ -165,11 +155,21 @@ namespace ompl_semantic
         checks_.fetch_add(1, std::memory_order_relaxed);
         fcl::CollisionObjectd obj(movingBody_->geometry, pose.linear(), pose.translation());
         obj.computeAABB();
-        fcl::DefaultCollisionData<double> data;
-        manager_->collide(&obj, &data, fcl::DefaultCollisionFunction<double>);
-        if (data.result.isCollision())
-            return false;
-        return !buried(pose);
+        const fcl::AABBd &box = obj.getAABB();
+        const Eigen::Isometry3d inverse = pose.inverse();
+        // The scenes hold a handful of bodies: an AABB test per obstacle is cheaper than the dynamic tree's
+        // traversal, and it also decides whether the containment probe can matter (a body inside another's
+        // material, or around it, overlaps its bounding box).
+        for (std::size_t i = 0; i < objects_.size(); ++i)
+        {
+            if (!box.overlap(objects_[i]->getAABB()))
+                continue;
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            if (fcl::collide(&obj, objects_[i].get(), request, result) > 0 || buried(i, pose, inverse))
+                return false;
+        }
+        return true;
     }
 
     std::string CollisionWorld::collidingObstacle(const Eigen::Isometry3d &pose) const
@@ -185,6 +185,27 @@ namespace ompl_semantic
                 return obstacles_[i]->name;
         }
         return {};
+    }
+
+    bool CollisionWorld::hullTouchesObstacle(const std::vector<Eigen::Vector3d> &points) const
+    {
+        // No faces: FCL's Convex then finds support points by a linear scan over the points, which is the support
+        // of their convex hull, so no hull needs to be built.
+        auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(points.begin(), points.end());
+        auto hull = std::make_shared<fcl::Convexd>(vertices, 0, std::make_shared<std::vector<int>>());
+        hull->computeLocalAABB();
+        fcl::CollisionObjectd obj(hull);
+        obj.computeAABB();
+        for (const auto &o : objects_)
+        {
+            if (!obj.getAABB().overlap(o->getAABB()))
+                continue;
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            if (fcl::collide(&obj, o.get(), request, result) > 0)
+                return true;
+        }
+        return false;
     }
 
     double CollisionWorld::distance(const Eigen::Isometry3d &pose) const
@@ -259,7 +280,8 @@ namespace ompl_semantic
     {
     }
 
-    double ClearanceMotionValidator::validUntil(const ompl::base::State *s1, const ompl::base::State *s2, bool &valid) const
+    double ClearanceMotionValidator::validUntil(const ompl::base::State *s1, const ompl::base::State *s2, bool &valid,
+                                                bool needLastValid) const
     {
         valid = true;
         const Eigen::Isometry3d a = stateToPose(s1), b = stateToPose(s2);
@@ -267,7 +289,8 @@ namespace ompl_semantic
         const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
         const double theta = qa.angularDistance(qb);
         const double sweep = dp + radius_ * theta;  // largest displacement of any point over the whole motion
-        if (!si_->isValid(s2))
+        // Failing fast on an invalid end is only right when nobody asks where the motion stops being valid.
+        if (!needLastValid && !si_->isValid(s2))
         {
             valid = false;
             ++invalid_;
@@ -297,6 +320,14 @@ namespace ompl_semantic
             if (!si_->isValid(s))
             {
                 ok = false;
+                // A long step was justified by the distance at lastOk, so everything short of t is free: the last
+                // valid state lies one finest step before t, not back at lastOk.
+                if (needLastValid && t - lastOk > minStep)
+                {
+                    si_->getStateSpace()->interpolate(s1, s2, t - minStep, s);
+                    if (si_->isValid(s))
+                        lastOk = t - minStep;
+                }
                 break;
             }
             if (skipDistance > 0)
@@ -330,7 +361,7 @@ namespace ompl_semantic
     bool ClearanceMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
     {
         bool valid = false;
-        validUntil(s1, s2, valid);
+        validUntil(s1, s2, valid, false);
         return valid;
     }
 
@@ -338,7 +369,7 @@ namespace ompl_semantic
                                                std::pair<ompl::base::State *, double> &lastValid) const
     {
         bool valid = false;
-        const double t = validUntil(s1, s2, valid);
+        const double t = validUntil(s1, s2, valid, true);
         if (!valid)
         {
             lastValid.second = t;

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include <Eigen/Geometry>
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <ompl/base/StateValidityChecker.h>
@@ -55,8 +54,9 @@ namespace ompl_semantic
     /** \brief The collision bodies of every body of the scene at its scene pose, in the order of Scene::bodies. */
     std::vector<std::shared_ptr<CollisionBody>> makeSceneBodies(const Scene &scene);
 
-    /** \brief Collision world of one moving body against every other body of the scene at its scene pose:
-        FCL broad phase (dynamic AABB tree) plus narrow phase (OBBRSS BVH), plus the containment test.
+    /** \brief Collision world of one moving body against every other body of the scene at its scene pose: an
+        AABB test per obstacle, FCL's narrow phase (OBBRSS BVH) and the containment test for the obstacles whose
+        box the body's overlaps.
         Const member functions are thread-safe. */
     class CollisionWorld
     {
@@ -72,18 +72,22 @@ namespace ompl_semantic
         double distance(const Eigen::Isometry3d &pose) const;
         /** \brief Name of an obstacle the moving body collides with at \a pose, empty if none. */
         std::string collidingObstacle(const Eigen::Isometry3d &pose) const;
+        /** \brief True if the solid convex hull of \a points (world frame) meets the surface of an obstacle: FCL's
+            GJK tests the solid hull against each nearby obstacle triangle, so an obstacle inside the hull counts.
+            Says nothing of a hull entirely inside an obstacle's material (the caller rules that out). */
+        bool hullTouchesObstacle(const std::vector<Eigen::Vector3d> &points) const;
 
         const RigidBody &moving() const { return *moving_; }
         std::size_t checks() const { return checks_.load(std::memory_order_relaxed); }
         void resetChecks() { checks_ = 0; }
 
     private:
-        bool buried(const Eigen::Isometry3d &pose) const;
+        /** True if the moving body at \a pose lies inside obstacle \a i's material or \a i inside the body's. */
+        bool buried(std::size_t i, const Eigen::Isometry3d &pose, const Eigen::Isometry3d &inverse) const;
         const RigidBody *moving_;
         std::shared_ptr<CollisionBody> movingBody_;
         std::vector<std::shared_ptr<CollisionBody>> obstacles_;
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
-        std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager_;
         mutable std::atomic<std::size_t> checks_{0};
     };
 
@@ -139,9 +143,14 @@ namespace ompl_semantic
             here during solve(), so that one long check at a fine resolution cannot outlast the time limit. */
         void setAbandonCondition(std::function<bool()> abandon) { abandon_ = std::move(abandon); }
 
+    protected:
+        bool abandoned() const { return abandon_ && abandon_(); }
+
     private:
-        /** Largest t in [0, 1] up to which the motion is valid; 1 if the whole motion is. */
-        double validUntil(const ompl::base::State *s1, const ompl::base::State *s2, bool &valid) const;
+        /** Largest checked t in [0, 1] up to which the motion is valid; 1 if the whole motion is. Without
+            \a needLastValid an invalid end state is reported at once (t = 0). */
+        double validUntil(const ompl::base::State *s1, const ompl::base::State *s2, bool &valid,
+                          bool needLastValid) const;
         std::shared_ptr<const CollisionWorld> world_;
         double resolution_;
         double radius_;
