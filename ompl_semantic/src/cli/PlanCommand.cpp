@@ -15,6 +15,7 @@
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/query/QueryConstructor.h"
+#include "ompl_semantic/validators/SweptMotionValidator.h"
 
 namespace ompl_semantic::cli
 {
@@ -110,24 +111,18 @@ namespace ompl_semantic::cli
         double length = 0.0;
         bool revalidated = false;
         std::string revalidationProblem;
+        double revalidationTime = 0.0;
         std::size_t states = 0;
         if (solved)
         {
             auto path = std::static_pointer_cast<ompl::geometric::PathGeometric>(query->getSolutionPath());
             length = path->length();
             states = path->getStateCount();
-            auto fine = makeSpaceInformation(*env, action.object, env->motionResolution() / 10.0);
-            revalidated = true;
-            for (std::size_t k = 0; k < path->getStateCount() && revalidated; ++k)
-                if (!(revalidated = fine->isValid(path->getState(k))))
-                    revalidationProblem = "state " + std::to_string(k) + " is invalid";
-            for (std::size_t k = 0; k + 1 < path->getStateCount() && revalidated; ++k)
-            {
-                std::pair<ompl::base::State *, double> last(nullptr, 0.0);
-                if (!(revalidated = fine->checkMotion(path->getState(k), path->getState(k + 1), last)))
-                    revalidationProblem = "motion " + std::to_string(k) + " -> " + std::to_string(k + 1) +
-                                          " collides at t = " + std::to_string(last.second);
-            }
+            // Independent of the validator that found the path: the discrete, conservative one at 10x resolution.
+            const PathRevalidation check = revalidatePath(*env, action.object, *path, env->motionResolution() / 10.0);
+            revalidated = check.valid;
+            revalidationProblem = check.problem;
+            revalidationTime = check.seconds;
             std::filesystem::create_directories(opt.out);
             pathFile = (std::filesystem::path(opt.out) / (action.id + "_" + strategy + "_" + std::to_string(seed) + ".path")).string();
             std::ofstream out(pathFile);
@@ -150,6 +145,7 @@ namespace ompl_semantic::cli
             j["solved"] = solved;
             j["status"] = status.asString();
             j["revalidated"] = revalidated;
+            j["revalidation_time"] = revalidationTime;
             if (!revalidationProblem.empty())
                 j["revalidation_problem"] = revalidationProblem;
             j["time"] = elapsed;

@@ -31,6 +31,7 @@
 #include "ompl_semantic/planners/StockPlanner.h"
 #include "ompl_semantic/planners/StopRequest.h"
 #include "ompl_semantic/query/QueryConstructor.h"
+#include "ompl_semantic/validators/SweptMotionValidator.h"
 
 namespace ompl_semantic
 {
@@ -649,6 +650,24 @@ if len(set(c for c, _, _ in points)) >= 2:
             auto properties = data.planners.at(0).runs.at(0);
             properties["seed INTEGER"] = std::to_string(seed);
             properties["run INTEGER"] = std::to_string(u.run);
+            // A solved path is judged again, independently of the validator that found it (as `plan` does): the
+            // discrete, conservative validator at ten times the resolution. A path that fails is not solved.
+            PathRevalidation revalidation;
+            const bool exact = query->hasExactSolution();
+            if (exact)
+            {
+                revalidation = revalidatePath(*env, action.object, *query->getSolutionPath()->as<og::PathGeometric>(),
+                                              env->motionResolution() / 10.0);
+                properties["revalidated BOOLEAN"] = revalidation.valid ? "1" : "0";
+                properties["revalidation time REAL"] = std::to_string(revalidation.seconds);
+                if (!revalidation.valid)
+                {
+                    properties["solved BOOLEAN"] = "0";
+                    std::fprintf(stderr, "\n[bench] %s / %s run %u (seed %u): the solved path FAILED re-validation at "
+                                         "10x resolution (%s); counted as not solved\n",
+                                 action.id.c_str(), p.name.c_str(), u.run, seed, revalidation.problem.c_str());
+                }
+            }
             json rec = {{"action", action.id},
                         {"planner", p.name},
                         {"logged_name", data.planners.at(0).name},
@@ -661,7 +680,13 @@ if len(set(c for c, _, _ in points)) >= 2:
                         {"host", data.host},
                         {"cpu", data.cpuInfo},
                         {"setup", data.setupInfo}};
-            if (query->hasExactSolution())
+            if (exact)
+            {
+                rec["revalidated"] = revalidation.valid;
+                if (!revalidation.valid)
+                    rec["revalidation_problem"] = revalidation.problem;
+            }
+            if (exact)
             {
                 std::ostringstream path;
                 path << std::setprecision(17);
@@ -838,7 +863,7 @@ if len(set(c for c, _, _ in points)) >= 2:
             {
                 std::string name;
                 bool stock = false;
-                int solved = 0, n = 0;
+                int solved = 0, n = 0, revalidated = 0, rejected = 0;
                 double median = 0, q1 = 0, q3 = 0, samples = 0, checks = 0, length = 0, overshoot = std::nan("");
                 std::string path;
             };
@@ -861,6 +886,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                         number(run, "solved BOOLEAN") > 0 && number(run, "approximate solution BOOLEAN") <= 0;
                     s.solved += ok ? 1 : 0;
                     ++s.n;
+                    if (const double r = number(run, "revalidated BOOLEAN"); !std::isnan(r))
+                        (r > 0 ? s.revalidated : s.rejected) += 1;
                     t.push_back(ok ? number(run, "time REAL") : time);
                     // Overshoot: how far past the limit a run that reached it returned, solved or not.
                     if (const double over = number(run, "time REAL") - time; over >= 0.0)
@@ -920,6 +947,22 @@ if len(set(c for c, _, _ in points)) >= 2:
                      << ratio(g, s) << " | " << ratio(bestStock, s) << " | " << fixed(s.samples, 0) << " | "
                      << fixed(s.checks, 0) << " | " << fixed(s.length, 3) << " | " << fixed(s.overshoot * 1e3, 1)
                      << " |\n";
+
+            {
+                int checked = 0, rejected = 0;
+                for (const auto &s : stats)
+                {
+                    checked += s.revalidated + s.rejected;
+                    rejected += s.rejected;
+                }
+                body << "\nRe-validation: " << checked << " solved paths re-checked by the discrete validator at 10x "
+                     << "resolution (independent of the swept validator that planned them); " << rejected
+                     << " failed and are counted as not solved";
+                for (const auto &s : stats)
+                    if (s.rejected > 0)
+                        body << (s.rejected ? " (" + s.name + ": " + std::to_string(s.rejected) + ")" : "");
+                body << ".\n";
+            }
 
             // For the first solved run of each planner: its path and the scene with the object drawn along it.
             for (const auto &s : stats)

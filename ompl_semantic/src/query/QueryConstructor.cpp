@@ -6,6 +6,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "ompl_semantic/ontology_rules/Value.h"
+#include "ompl_semantic/validators/SweptMotionValidator.h"
 
 namespace ompl_semantic
 {
@@ -151,7 +152,9 @@ namespace ompl_semantic
         si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, world));
         space->setup();
         space->setLongestValidSegmentFraction(env.longestValidSegment(body) / space->getMaximumExtent());
-        si->setMotionValidator(std::make_shared<ClearanceMotionValidator>(si, world, resolution > 0 ? resolution : env.motionResolution()));
+        // Translations (key configuration, insertion, oracle, shortcuts) in one exact swept test; the rest by
+        // conservative advancement.
+        si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, world, resolution > 0 ? resolution : env.motionResolution()));
         si->setup();
         return si;
     }

@@ -26,8 +26,9 @@ namespace ompl_semantic
                                           const std::vector<std::string> &extraFiles = {});
 
     /** \brief The SE(3) space of a free-flying body in the scene's workspace, with the FCL validity checker,
-        the longest valid segment set from the scene's clearance, and a ClearanceMotionValidator whose finest
-        step is \a resolution (metres of motion of any point; 0: the environment's motion resolution). */
+        the longest valid segment set from the scene's clearance, and a SweptMotionValidator (translations in one
+        exact swept test, other motions by conservative advancement) whose finest step is \a resolution (metres of
+        motion of any point; 0: the environment's motion resolution). */
     ompl::base::SpaceInformationPtr makeSpaceInformation(const Environment &env, const std::string &body,
                                                          double resolution = 0.0);
 
