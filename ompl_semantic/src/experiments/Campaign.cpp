@@ -960,7 +960,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                      << " failed and are counted as not solved";
                 for (const auto &s : stats)
                     if (s.rejected > 0)
-                        body << (s.rejected ? " (" + s.name + ": " + std::to_string(s.rejected) + ")" : "");
+                        body << " (" << s.name << ": " << s.rejected << ")";
                 body << ".\n";
             }
 
