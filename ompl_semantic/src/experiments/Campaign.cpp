@@ -864,7 +864,9 @@ if len(set(c for c, _, _ in points)) >= 2:
                 std::string name;
                 bool stock = false;
                 int solved = 0, n = 0, revalidated = 0, rejected = 0;
+                int outOfTime = 0, stoppedEarly = 0;  ///< unsolved runs that reached the limit / returned before it
                 double median = 0, q1 = 0, q3 = 0, samples = 0, checks = 0, length = 0, overshoot = std::nan("");
+                double innerSteps = std::nan("");  ///< median steps that ran the inner planner (strategies only)
                 std::string path;
             };
             std::vector<Stats> stats;
@@ -876,7 +878,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                 Stats s;
                 s.name = pr.name;
                 s.stock = pr.stock;
-                std::vector<double> t, samples, checks, length;
+                std::vector<double> t, samples, checks, length, inner;
                 for (const auto &rec : pr.runs)
                 {
                     const auto run = rec.at("properties").get<ompl::tools::Benchmark::RunProperties>();
@@ -889,6 +891,11 @@ if len(set(c for c, _, _ in points)) >= 2:
                     if (const double r = number(run, "revalidated BOOLEAN"); !std::isnan(r))
                         (r > 0 ? s.revalidated : s.rejected) += 1;
                     t.push_back(ok ? number(run, "time REAL") : time);
+                    // Why an unsolved run failed: it used its time, or it gave up (or was refused) before the limit.
+                    if (!ok)
+                        (number(run, "time REAL") >= 0.99 * time ? s.outOfTime : s.stoppedEarly) += 1;
+                    if (!std::isnan(number(run, "inner planner steps INTEGER")))
+                        inner.push_back(number(run, "inner planner steps INTEGER"));
                     // Overshoot: how far past the limit a run that reached it returned, solved or not.
                     if (const double over = number(run, "time REAL") - time; over >= 0.0)
                         s.overshoot = std::isnan(s.overshoot) ? over : std::max(s.overshoot, over);
@@ -907,6 +914,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                 s.samples = median(samples);
                 s.checks = median(checks);
                 s.length = median(length);
+                if (!inner.empty())
+                    s.innerSteps = median(inner);
                 stats.push_back(s);
                 e.planners.push_back(std::move(pe));
             }
@@ -938,13 +947,16 @@ if len(set(c for c, _, _ in points)) >= 2:
                      << (censored(*bestStock) ? "; a lower bound" : "") << ").\n\n";
             body << "| planner | solved | median time (s) | quartiles (s) | x oracle | speed-up over G | speed-up over "
                     "best stock "
+                    "| unsolved: out of time / stopped early | median inner-planner steps "
                     "| median samples | median collision checks | median path length | max overshoot of the time limit (ms) "
                     "|\n"
-                 << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+                 << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
             for (const auto &s : stats)
                 body << "| " << s.name << " | " << s.solved << "/" << s.n << " | " << fixed(s.median, 3) << " | "
                      << fixed(s.q1, 3) << " - " << fixed(s.q3, 3) << " | " << fixed(s.median / oracleTime, 1) << " | "
-                     << ratio(g, s) << " | " << ratio(bestStock, s) << " | " << fixed(s.samples, 0) << " | "
+                     << ratio(g, s) << " | " << ratio(bestStock, s) << " | " << s.outOfTime << " / " << s.stoppedEarly
+                     << " | " << fixed(s.innerSteps, 1) << " | "
+                     << fixed(s.samples, 0) << " | "
                      << fixed(s.checks, 0) << " | " << fixed(s.length, 3) << " | " << fixed(s.overshoot * 1e3, 1)
                      << " |\n";
 
