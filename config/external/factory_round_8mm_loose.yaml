@@ -14,7 +14,7 @@ campaign:
   planners:
     - {strategy: GTO}
     - {strategy: GO}
-    - {strategy: G}
+    - {strategy: G, params: {inner_planner: RRT}}   # the paper's G: plain RRT (RRTConnect alone is below)
     - {planner: RRTConnect}
     - {planner: KPIECE1}
     - {planner: BITstar}
