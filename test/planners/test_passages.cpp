@@ -12,6 +12,7 @@
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 #include "ompl_semantic/setup/QuerySetup.h"
+#include "ompl_semantic/validators/SweptMotionValidator.h"
 
 using namespace ompl_semantic;
 namespace ob = ompl::base;
@@ -44,19 +45,12 @@ namespace
         return r;
     }
 
-    /** The path valid at a tenth of the planning resolution, with validators that are not the planner's. */
-    bool validAtTenTimesResolution(const QuerySetup &setup)
+    /** The path valid at a tenth of the planning resolution, judged by validators that are not the planner's. */
+    bool revalidated(const QuerySetup &setup)
     {
         const Environment &env = *setup.getEnvironment();
-        auto fine = makeSpaceInformation(env, setup.getQuery()->object, env.motionResolution() / 10.0);
         const auto &path = *setup.getQuery()->getSolutionPath()->as<og::PathGeometric>();
-        for (std::size_t k = 0; k < path.getStateCount(); ++k)
-            if (!fine->isValid(path.getState(k)))
-                return false;
-        for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
-            if (!fine->checkMotion(path.getState(k), path.getState(k + 1)))
-                return false;
-        return true;
+        return revalidatePath(env, setup.getQuery()->object, path, env.motionResolution() / 10).valid;
     }
 
     std::string joined(const std::vector<std::string> &lines)
@@ -97,7 +91,7 @@ TEST(Passages, KeyConfigurationAtAnIntermediateThroughHoleIsAlignedAndTheHoleIsC
     const PassageSpec &p = r.setup->getQuery()->passages.at(0);
     const Eigen::Quaterniond q(stateToPose(path.getState(1)).linear());
     EXPECT_LT(p.orientation.primaryError(q), 1e-6);
-    EXPECT_TRUE(validAtTenTimesResolution(*r.setup));
+    EXPECT_TRUE(revalidated(*r.setup));
 }
 
 TEST(Passages, GtoSolvesAChainOfThreeNarrowBorders)
@@ -109,7 +103,7 @@ TEST(Passages, GtoSolvesAChainOfThreeNarrowBorders)
     EXPECT_THAT(report, HasSubstr("straight through H_TOP"));
     EXPECT_THAT(report, HasSubstr("straight through H_MID"));
     EXPECT_THAT(report, HasSubstr("straight insertion into H_GOAL"));
-    EXPECT_TRUE(validAtTenTimesResolution(*r.setup));
+    EXPECT_TRUE(revalidated(*r.setup));
 }
 
 namespace

@@ -17,6 +17,7 @@
 #include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/planners/StockPlanner.h"
 #include "ompl_semantic/query/QueryConstructor.h"
+#include "ompl_semantic/validators/SweptMotionValidator.h"
 
 using namespace ompl_semantic;
 namespace ob = ompl::base;
@@ -49,17 +50,6 @@ namespace
         }
     };
 
-    bool pathValidAtTenTimesResolution(const Environment &env, const std::string &body, const ompl::geometric::PathGeometric &path)
-    {
-        auto fine = makeSpaceInformation(env, body, env.motionResolution() / 10.0);
-        for (std::size_t k = 0; k < path.getStateCount(); ++k)
-            if (!fine->isValid(path.getState(k)))
-                return false;
-        for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
-            if (!fine->checkMotion(path.getState(k), path.getState(k + 1)))
-                return false;
-        return true;
-    }
 }  // namespace
 
 TEST(QueryConstructor, PenGoesIntoTheSlotAgainstItsOpening)
@@ -148,7 +138,7 @@ TEST_P(Strategies, GTOSolvesAndThePathSurvivesFineRevalidation)
     ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
     auto path = std::static_pointer_cast<ompl::geometric::PathGeometric>(q->getSolutionPath());
     EXPECT_TRUE(q->getGoal()->isSatisfied(path->getStates().back()));
-    EXPECT_TRUE(pathValidAtTenTimesResolution(*f.env, q->object, *path));
+    EXPECT_TRUE(revalidatePath(*f.env, q->object, *path, f.env->motionResolution() / 10).valid);
     const auto &props = std::static_pointer_cast<MultiLevelPlanner>(planner)->runProperties();
     EXPECT_EQ(props.at("topological steps INTEGER"), "2");
     EXPECT_EQ(props.at("key configurations found INTEGER"), "1");

@@ -14,6 +14,7 @@
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 #include "ompl_semantic/setup/QuerySetup.h"
+#include "ompl_semantic/validators/SweptMotionValidator.h"
 
 using namespace ompl_semantic;
 namespace ob = ompl::base;
@@ -26,19 +27,6 @@ namespace
         return std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/" + rel;
     }
 
-    /** Every state and motion of \a path valid at a tenth of the planning resolution, with validators that are
-        not the planner's. */
-    bool validAtTenTimesResolution(const Environment &env, const std::string &body, const og::PathGeometric &path)
-    {
-        auto fine = makeSpaceInformation(env, body, env.motionResolution() / 10.0);
-        for (std::size_t k = 0; k < path.getStateCount(); ++k)
-            if (!fine->isValid(path.getState(k)))
-                return false;
-        for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
-            if (!fine->checkMotion(path.getState(k), path.getState(k + 1)))
-                return false;
-        return true;
-    }
 }  // namespace
 
 // OMPL 1.5.2's SimpleSetup makes its path simplifier only in setGoal() and friends, which a QuerySetup never
@@ -54,8 +42,9 @@ TEST(QuerySetup, BenchmarkWithOmplsDefaultRequestSimplifiesEverySolution)
     bench.setPostRunEvent([&](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &) {
         if (!setup->haveExactSolutionPath())
             return;
-        const bool valid = validAtTenTimesResolution(*setup->getEnvironment(), setup->getQuery()->object,
-                                                     setup->getSolutionPath());
+        const Environment &env = *setup->getEnvironment();
+        const bool valid =
+            revalidatePath(env, setup->getQuery()->object, setup->getSolutionPath(), env.motionResolution() / 10).valid;
         checked.push_back(planner->getName() + (valid ? ": valid" : ": INVALID"));
     });
     ompl::tools::Benchmark::Request req(10.0, 2048.0, 2);
@@ -108,7 +97,8 @@ TEST(QuerySetup, FromAFileInOneCallPlansWithTheExperimentsStrategy)
     EXPECT_EQ(setup->getPlanner()->getName(), "GTO");
     EXPECT_TRUE(setup->haveExactSolutionPath());
     EXPECT_GT(setup->getLastPlanComputationTime(), 0.0);
-    EXPECT_TRUE(validAtTenTimesResolution(*setup->getEnvironment(), "pen1", setup->getSolutionPath()));
+    const Environment &env = *setup->getEnvironment();
+    EXPECT_TRUE(revalidatePath(env, "pen1", setup->getSolutionPath(), env.motionResolution() / 10).valid);
     std::ostringstream text;
     setup->print(text);
     EXPECT_THAT(text.str(), ::testing::HasSubstr("goal place P2"));

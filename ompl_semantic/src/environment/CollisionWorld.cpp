@@ -236,6 +236,19 @@ namespace ompl_semantic
         return pose;
     }
 
+    std::shared_ptr<ompl::base::SE3StateSpace> workspaceSpace(const Scene &scene)
+    {
+        auto space = std::make_shared<ompl::base::SE3StateSpace>();
+        ompl::base::RealVectorBounds bounds(3);
+        for (int a = 0; a < 3; ++a)
+        {
+            bounds.setLow(a, scene.workspace.min()[a]);
+            bounds.setHigh(a, scene.workspace.max()[a]);
+        }
+        space->setBounds(bounds);
+        return space;
+    }
+
     void poseToState(const Eigen::Isometry3d &pose, ompl::base::State *state)
     {
         auto *s = state->as<ompl::base::SE3StateSpace::StateType>();

@@ -145,14 +145,7 @@ namespace ompl_semantic
 
     ompl::base::SpaceInformationPtr makeSpaceInformation(const Environment &env, const std::string &body, double resolution)
     {
-        auto space = std::make_shared<ompl::base::SE3StateSpace>();
-        ompl::base::RealVectorBounds bounds(3);
-        for (int a = 0; a < 3; ++a)
-        {
-            bounds.setLow(a, env.scene().workspace.min()[a]);
-            bounds.setHigh(a, env.scene().workspace.max()[a]);
-        }
-        space->setBounds(bounds);
+        auto space = workspaceSpace(env.scene());
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         auto world = env.collisionWorld(body);
         si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, world));

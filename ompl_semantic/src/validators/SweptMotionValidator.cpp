@@ -117,14 +117,7 @@ namespace ompl_semantic
                                     const ompl::geometric::PathGeometric &path, double resolution)
     {
         const auto t0 = std::chrono::steady_clock::now();
-        auto space = std::make_shared<ompl::base::SE3StateSpace>();
-        ompl::base::RealVectorBounds bounds(3);
-        for (int a = 0; a < 3; ++a)
-        {
-            bounds.setLow(a, env.scene().workspace.min()[a]);
-            bounds.setHigh(a, env.scene().workspace.max()[a]);
-        }
-        space->setBounds(bounds);
+        auto space = workspaceSpace(env.scene());
         auto si = std::make_shared<ompl::base::SpaceInformation>(space);
         auto world = env.collisionWorld(body);
         si->setStateValidityChecker(std::make_shared<SceneValidityChecker>(si, world));

@@ -11,6 +11,7 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "ompl_semantic/environment/Scene.h"
 
@@ -114,6 +115,8 @@ namespace ompl_semantic
     };
 
     /** \brief SE(3) state to pose. */
+    /** \brief The SE(3) space of a free-flying body, its position bounded by the scene's workspace. */
+    std::shared_ptr<ompl::base::SE3StateSpace> workspaceSpace(const Scene &scene);
     Eigen::Isometry3d stateToPose(const ompl::base::State *state);
     void poseToState(const Eigen::Isometry3d &pose, ompl::base::State *state);
 }  // namespace ompl_semantic
