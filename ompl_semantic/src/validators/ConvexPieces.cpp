@@ -164,17 +164,15 @@ namespace ompl_semantic
         std::list<std::vector<int>> pieces;
         for (const auto &t : triangles)
             pieces.push_back({t[0], t[1], t[2]});
-        for (bool merged = true; merged;)
-        {
-            merged = false;
-            for (auto p = pieces.begin(); p != pieces.end() && !merged; ++p)
-                for (auto q = std::next(p); q != pieces.end() && !merged; ++q)
-                {
-                    // A shared diagonal: edge (u, v) in p and (v, u) in q.
-                    for (std::size_t i = 0; i < p->size() && !merged; ++i)
+        // One merge per pass; the loops stop before the erased piece is touched again.
+        auto mergeOnce = [&]() {
+            for (auto p = pieces.begin(); p != pieces.end(); ++p)
+                for (auto q = std::next(p); q != pieces.end(); ++q)
+                    for (std::size_t i = 0; i < p->size(); ++i)
                     {
+                        // A shared diagonal: edge (u, v) in p and (v, u) in q.
                         const int u = (*p)[i], v = (*p)[(i + 1) % p->size()];
-                        for (std::size_t j = 0; j < q->size() && !merged; ++j)
+                        for (std::size_t j = 0; j < q->size(); ++j)
                         {
                             if ((*q)[j] != v || (*q)[(j + 1) % q->size()] != u)
                                 continue;
@@ -186,13 +184,16 @@ namespace ompl_semantic
                                 joined.push_back((*q)[(j + k) % q->size()]);
                             if (convexPolygon(joined, polygon))
                             {
-                                *p = joined;
+                                *p = std::move(joined);
                                 pieces.erase(q);
-                                merged = true;
+                                return true;
                             }
                         }
                     }
-                }
+            return false;
+        };
+        while (mergeOnce())
+        {
         }
         std::vector<std::vector<Eigen::Vector2d>> out;
         for (const auto &p : pieces)
