@@ -19,7 +19,9 @@ imports:
   - actions.yaml
 
 relations:
-  - "narrow_clearance_threshold(metres: number)"
+  - "narrow_relative_clearance(fraction: number)"
+  - "relative_clearance(object: id, place: id, fraction: number)"
+  - "min_relative_clearance(place: id, fraction: number)"
   - "goal_place(action: id, place: id)"
   - "geometric_constraint(action: id, relation: id, element: id, target: vec3)"
   - "against(action: id, element: id, target: vec3)"
@@ -31,7 +33,9 @@ relations:
   - "passage_constraint(action: id, place: id, relation: id, element: id, target: vec3)"
 
 facts:
-  - narrow_clearance_threshold(0.005)   # a place is narrow when the best-fitting body has < 5 mm radial clearance
+  # A place is narrow when the best-fitting movable body's radial clearance is below 15 % of that body's smallest
+  # section width: relative, so a 4 mm peg and a 100 mm peg are judged alike (stock planners already fail at 10 %).
+  - narrow_relative_clearance(0.15)
   - needs_pointing_direction(point_to)
   - needs_pointing_direction(shape_aligned)
 
@@ -127,8 +131,13 @@ rules:
   - id: min_clearance
     doc: the smallest positive radial clearance of any movable body into the place
     rule: min_clearance(?p, ?m) :- ?m = min ?c { radial_clearance(?o, ?p, ?c), has_mobility(?o, movable), ?c > 0 }.
+  - id: relative_clearance
+    doc: the radial clearance as a fraction of the object's smallest section width
+    rule: relative_clearance(?o, ?p, ?r) :- radial_clearance(?o, ?p, ?c), section_width(?o, ?w), ?w > 0, ?r = ?c / ?w.
+  - id: min_relative_clearance
+    rule: min_relative_clearance(?p, ?m) :- ?m = min ?r { relative_clearance(?o, ?p, ?r), has_mobility(?o, movable), ?r > 0 }.
   - id: narrow_by_clearance
-    rule: narrow_by_clearance(?p) :- min_clearance(?p, ?m), narrow_clearance_threshold(?t), ?m < ?t.
+    rule: narrow_by_clearance(?p) :- min_relative_clearance(?p, ?m), narrow_relative_clearance(?t), ?m < ?t.
   - id: inferred_narrow
     rule: inferred_complexity(?p, narrow) :- narrow_by_clearance(?p).
   - id: inferred_free

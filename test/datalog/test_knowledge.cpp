@@ -108,6 +108,8 @@ namespace
         kb.addFact("radial_clearance", {S("o3"), S("p5"), N(0.003)});
         kb.addFact("radial_clearance", {S("o4"), S("p3"), N(0.004)});
         kb.addFact("radial_clearance", {S("o5"), S("p4"), N(0.01)});
+        for (const char *o : {"o2", "o3", "o4", "o5"})
+            kb.addFact("section_width", {S(o), N(0.03)});
         if (withBadObject)
         {
             body(kb, "o9", "Block", "cuboid", true);
@@ -143,6 +145,7 @@ TEST(ShippedKnowledge, PenIntoPenbox)
     kb.addFact("has_center", {S("bd1"), V(0, 0, 0.1)}, "scene:bd1");
     kb.addFact("has_opening", {S("penbox1"), S("bd1")}, "scene:bd1");
     kb.addFact("radial_clearance", {S("pen1"), S("p2"), N(0.0015)}, "scene:clearance");
+    kb.addFact("section_width", {S("pen1"), N(0.02)}, "scene:pen1");
     action(kb, "insert_pen", "pen1", "penbox1", "point_to");
     kb.evaluate();
     EXPECT_TRUE(kb.diagnostics().empty()) << dump(kb);
@@ -208,7 +211,7 @@ TEST(ShippedKnowledge, ShapeSorterGoalsAndConstraints)
     }
     // the general form carries both
     EXPECT_EQ(kb.query("geometric_constraint(a3, ?r, ?e, ?v)").size(), 2u);
-    // complexity: < 5 mm clearance is narrow, p4 (10 mm) and the default place are free
+    // complexity: below 15 % of the 30 mm width is narrow (2, 3 and 4 mm); p4 (10 mm, 33 %) and the default place are free
     EXPECT_EQ(column(kb.query("complexity(?p, narrow)")), (std::vector<std::string>{"p2", "p3", "p5"}));
     EXPECT_EQ(column(kb.query("complexity(?p, free)")), (std::vector<std::string>{"p1", "p4"}));
     EXPECT_EQ(column(kb.query("instance_of(?c, Container)")), std::vector<std::string>{"o1"});

@@ -56,6 +56,8 @@ namespace ompl_semantic
                 kb.addFact("has_opening_direction", {sym(b.name), v3(R * *e.openingDirection)}, s);
             if (e.symmetricVector)
                 kb.addFact("has_symmetric_vector", {sym(b.name), v3(R * *e.symmetricVector)}, s);
+            if (b.section)
+                kb.addFact("section_width", {sym(b.name), dl::Value::number(b.section->minWidth())}, s);
         }
         for (const auto &p : scene.places)
         {

@@ -30,6 +30,7 @@ facts:
   - has_pointing_direction(o3, [0, -1, 0])
   - has_symmetric_vector(o3, [0, 0, 1])
   - radial_clearance(o3, p5, 0.003)
+  - section_width(o3, 0.027)
   - instance_of(a1, PrimitiveAction)
   - action_identity(a1, insert)
   - manipulated_object(a1, o3)
