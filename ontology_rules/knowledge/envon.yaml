@@ -27,6 +27,7 @@ relations:
   - "radial_clearance(object: id, place: id, clearance: number)"  # metres, negative = does not fit; same shape only
   - "section_clearance(object: id, place: id, clearance: number)" # the same for any shapes: the object's section in the hole's, best roll
   - "through_hole(place: id)"                                      # a hole open at both ends
+  - "occupies(body: id, place: id)"                                # a body of the scene lies (partly) inside a hole
   - "section_width(object: id, metres: number)"                     # smallest caliper width of a prism-like body's section
 
 classes:

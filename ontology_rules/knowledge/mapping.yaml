@@ -28,6 +28,7 @@ relations:
   - "same_direction(action: id, element: id, target: vec3)"
   - "object_element(action: id, element: id, current: vec3)"
   - "rejected_hole(action: id, place: id, reason: id)"
+  - "hole_taken(action: id, place: id)"
   - "min_clearance(place: id, metres: number)"
   - "passage_place(action: id, place: id)"
   - "passage_constraint(action: id, place: id, relation: id, element: id, target: vec3)"
@@ -48,7 +49,12 @@ rules:
     doc: insert into a body - the hole of the same shape into which the object fits
     rule: >-
       goal_place(?a, ?p) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o),
-      has_shape(?o, ?s), has_shape(?p, ?s), radial_clearance(?o, ?p, ?c), ?c > 0.
+      has_shape(?o, ?s), has_shape(?p, ?s), radial_clearance(?o, ?p, ?c), ?c > 0, not hole_taken(?a, ?p).
+  - id: hole_taken
+    doc: a hole that already holds another body of the scene is not free
+    rule: hole_taken(?a, ?p) :- manipulated_object(?a, ?o), occupies(?b, ?p), ?b != ?o.
+  - id: rejected_occupied
+    rule: rejected_hole(?a, ?p, occupied) :- candidate_hole(?a, ?p), hole_taken(?a, ?p).
   - id: goal_place_given
     doc: the reference geometry is itself a place
     rule: goal_place(?a, ?p) :- reference_geometry(?a, ?p), instance_of(?p, Place).
@@ -104,7 +110,7 @@ rules:
     doc: a through hole, other than the goal place, whose section the object's section fits at some roll
     rule: >-
       passage_place(?a, ?p) :- action_identity(?a, insert), manipulated_object(?a, ?o), through_hole(?p),
-      section_clearance(?o, ?p, ?c), ?c > 0, not goal_place(?a, ?p).
+      section_clearance(?o, ?p, ?c), ?c > 0, not goal_place(?a, ?p), not hole_taken(?a, ?p).
   - id: passage_against
     doc: >-
       crossing a hole is a motion along its axis: the object's pointing direction against the opening it enters

@@ -4,3 +4,4 @@ target_compile_definitions(planners_test_plan_cli PRIVATE OMPL_SEMANTIC_CLI="$<T
 add_dependencies(planners_test_plan_cli ompl-semantic)
 ompl_semantic_add_test(planners_test_sections test_sections.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(planners_test_passages test_passages.cpp ompl_semantic::ompl_semantic)
+ompl_semantic_add_test(planners_test_occupied test_occupied.cpp ompl_semantic::ompl_semantic)

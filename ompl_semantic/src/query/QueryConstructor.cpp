@@ -1,5 +1,6 @@
 #include "ompl_semantic/query/QueryConstructor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -82,6 +83,25 @@ namespace ompl_semantic
                 kb.addFact("has_origin", {sym(p.name), v3(p.floorCenter())}, s);
                 if (p.throughHole)
                     kb.addFact("through_hole", {sym(p.name)}, s);
+                // A body other than the hole's own with a vertex strictly inside the hole holds it already.
+                const Eigen::Isometry3d toPlace = p.pose.inverse();
+                for (const auto &b : scene.bodies)
+                {
+                    if (b.name == p.body)
+                        continue;
+                    const Eigen::Isometry3d bodyToPlace = toPlace * b.pose;
+                    const double eps = 1e-6;
+                    for (const auto &v : b.mesh.vertices)
+                    {
+                        const Eigen::Vector3d q = bodyToPlace * v;
+                        if (q.z() > p.zMin + eps && q.z() < p.zMax - eps &&
+                            p.section->signedDistance(q.head<2>() - p.sectionCenter) > eps)
+                        {
+                            kb.addFact("occupies", {sym(b.name), sym(p.name)}, src + ": body " + b.name + " in " + p.name);
+                            break;
+                        }
+                    }
+                }
             }
         }
         const auto &borders = env.freeSpace().borders();
@@ -132,6 +152,7 @@ namespace ompl_semantic
         kb.evaluate();
         std::string errors;
         FileLocation first;
+        std::vector<std::string> erroneous;  // locations of the errors
         for (const auto &d : kb.diagnostics())
         {
             if (d.severity != dl::Diagnostic::Severity::Error)
@@ -139,7 +160,13 @@ namespace ompl_semantic
             if (errors.empty())
                 first = {d.location.file, d.location.line, d.location.column};
             errors += (errors.empty() ? "" : "\n") + d.str();
+            erroneous.push_back(d.location.str());
         }
+        // The warnings at the same place explain the errors (e.g. why each hole was rejected).
+        for (const auto &d : kb.diagnostics())
+            if (d.severity == dl::Diagnostic::Severity::Warning &&
+                std::find(erroneous.begin(), erroneous.end(), d.location.str()) != erroneous.end())
+                errors += "\n" + d.str();
         if (!errors.empty())
             throw InputError(first, "the knowledge base reports errors:\n" + errors);
         return kb;
