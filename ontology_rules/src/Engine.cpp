@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <functional>
 
 #include "Impl.h"
@@ -365,6 +367,23 @@ namespace ompl_semantic::datalog
         KnowledgeBase::Impl &kb;
         std::vector<std::uint32_t> env;
         std::vector<std::uint32_t> matched;
+        /** The first arithmetic fault since it was cleared (an operand that is not a number, a division by zero, a
+            result that is not finite), e.g. "a + 1: a is not a number"; the match that hit it derives nothing. */
+        mutable std::string fault;
+
+        std::string operandStr(const EV &e) const
+        {
+            if (!e.computed)
+                return kb.values.values[e.id].str();
+            char buffer[32];
+            std::snprintf(buffer, sizeof buffer, "%g", e.num);
+            return buffer;
+        }
+        void noteFault(const std::string &what) const
+        {
+            if (fault.empty())
+                fault = what;
+        }
 
         bool numberOf(const EV &e, double &x) const
         {
@@ -396,8 +415,13 @@ namespace ompl_semantic::datalog
                 {
                     EV a;
                     double x;
-                    if (!eval(e.kids[0], a) || !numberOf(a, x))
+                    if (!eval(e.kids[0], a))
                         return false;
+                    if (!numberOf(a, x))
+                    {
+                        noteFault("-" + operandStr(a) + ": " + operandStr(a) + " is not a number");
+                        return false;
+                    }
                     out.computed = true;
                     out.num = -x;
                     return true;
@@ -406,8 +430,15 @@ namespace ompl_semantic::datalog
                 {
                     EV a, b;
                     double x, y;
-                    if (!eval(e.kids[0], a) || !eval(e.kids[1], b) || !numberOf(a, x) || !numberOf(b, y))
+                    if (!eval(e.kids[0], a) || !eval(e.kids[1], b))
                         return false;
+                    const std::string op(1, e.op);
+                    auto expression = [&]() { return operandStr(a) + " " + op + " " + operandStr(b); };
+                    if (!numberOf(a, x) || !numberOf(b, y))
+                    {
+                        noteFault(expression() + ": " + operandStr(numberOf(a, x) ? b : a) + " is not a number");
+                        return false;
+                    }
                     out.computed = true;
                     switch (e.op)
                     {
@@ -422,10 +453,18 @@ namespace ompl_semantic::datalog
                             break;
                         default:
                             if (y == 0.0)
+                            {
+                                noteFault(expression() + ": division by zero");
                                 return false;
+                            }
                             out.num = x / y;
                     }
-                    return std::isfinite(out.num);
+                    if (!std::isfinite(out.num))
+                    {
+                        noteFault(expression() + ": the result is not a finite number");
+                        return false;
+                    }
+                    return true;
                 }
             }
             return false;
@@ -1352,6 +1391,8 @@ namespace ompl_semantic::datalog
         compiled.clear();
         provData.clear();
         derived = 0;
+        evaluationStart = std::chrono::steady_clock::now();
+        nextMemoryCheck = 1u << 14;
         for (const auto &name : names)
         {
             Relation r;
@@ -1435,6 +1476,7 @@ namespace ompl_semantic::datalog
 
         // ---- semi-naive evaluation, component by component (Tarjan order = dependencies first) ----
         Exec ex{*this, {}, {}};
+        std::set<std::size_t> faulty;  // rules with an arithmetic error reported
         const CompiledRule *current = nullptr;
         // Derived tuples are buffered and inserted in batches: the hash-table slots are prefetched,
         // which hides most cache misses. Deferring is safe because the tuples of an iteration are
@@ -1442,6 +1484,39 @@ namespace ompl_semantic::datalog
         std::vector<std::uint32_t> pending;
         std::vector<std::uint64_t> hashes;
         std::size_t stride = 0;
+        // Stops the evaluation with an error located at the rule being evaluated, naming one of its new facts.
+        auto stop = [&](const std::string &what, const std::string &raise, std::uint32_t t) {
+            pending.clear();
+            const CompiledRule &cr = *current;
+            const Clause &c = rules[cr.src].clause;
+            Diagnostic d{Severity::Error, c.loc, rules[cr.src].id,
+                         what + " reached while deriving " + rels[cr.headRel].name + " facts (e.g. " +
+                             tupleStr(*this, rels[cr.headRel], t) + "); the rules may not terminate (raise it with " +
+                             raise + ")"};
+            diags.push_back(d);
+            throw DatalogError({d});
+        };
+        // The evaluation budget: wall-clock time at every flush, the engine's storage every 2^14 new facts.
+        auto checkBudget = [&](std::uint32_t t) {
+            const double elapsed =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - evaluationStart).count();
+            if (elapsed > timeLimit)
+            {
+                char buffer[64];
+                std::snprintf(buffer, sizeof buffer, "%g s", timeLimit);
+                stop(std::string("evaluation time limit of ") + buffer + " (" + std::to_string(derived) +
+                         " facts derived)",
+                     "setEvaluationBudget or options: time_limit", t);
+            }
+            if (derived >= nextMemoryCheck)
+            {
+                nextMemoryCheck = derived + (1u << 14);
+                if (const std::size_t bytes = storageBytes(); bytes > memoryLimit)
+                    stop("memory limit of " + std::to_string(memoryLimit >> 20) + " MiB (" + std::to_string(bytes >> 20) +
+                             " MiB held for " + std::to_string(derived) + " derived facts)",
+                         "setEvaluationBudget or options: memory_limit", t);
+            }
+        };
         auto flush = [&]() {
             if (pending.empty())
                 return;
@@ -1458,24 +1533,16 @@ namespace ompl_semantic::datalog
             for (std::size_t i = 0; i < n; ++i)
                 r.prefetchCandidate(hashes[i]);
             const auto ruleIndex = static_cast<std::uint32_t>(current - compiled.data());
+            std::uint32_t last = NONE;
             for (std::size_t i = 0; i < n; ++i)
             {
                 const std::uint32_t *tp = &pending[i * stride];
                 std::uint32_t t = r.insertHashed(tp, hashes[i]);
                 if (t == NONE)
                     continue;
+                last = t;
                 if (++derived > limit)
-                {
-                    pending.clear();
-                    const Clause &c = rules[cr.src].clause;
-                    Diagnostic d{Severity::Error, c.loc, rules[cr.src].id,
-                                 "derived-fact limit of " + std::to_string(limit) + " reached while deriving " + r.name +
-                                     " facts (e.g. " + tupleStr(*this, r, t) +
-                                     "); the rules may not terminate (raise it with setDerivedFactLimit or options: "
-                                     "derived_fact_limit)"};
-                    diags.push_back(d);
-                    throw DatalogError({d});
-                }
+                    stop("derived-fact limit of " + std::to_string(limit), "setDerivedFactLimit or options: derived_fact_limit", t);
                 if (provenance)
                 {
                     r.prov.resize(t, NONE);
@@ -1486,6 +1553,8 @@ namespace ompl_semantic::datalog
                 }
             }
             pending.clear();
+            if (r.count > 0)
+                checkBudget(last != NONE ? last : r.count - 1);
         };
         auto emit = [&]() {
             const CompiledRule &cr = *current;
@@ -1516,6 +1585,17 @@ namespace ompl_semantic::datalog
                 ex.matched.assign(cr.nmatch + 1, 0);
                 ex.run(ops, 0, emit);
                 flush();
+                if (!ex.fault.empty())
+                {
+                    // Once per rule: the first faulty match, located at the rule; the faulty matches derive nothing.
+                    if (faulty.insert(cr.src).second)
+                    {
+                        const Clause &c = rules[cr.src].clause;
+                        diags.push_back({Severity::Error, c.loc, rules[cr.src].id,
+                                         "arithmetic error in a rule of " + rels[cr.headRel].name + ": " + ex.fault});
+                    }
+                    ex.fault.clear();
+                }
             };
             for (auto ri : rulesOf[s])
                 runPlan(compiled[ri], compiled[ri].full);
@@ -1762,6 +1842,31 @@ namespace ompl_semantic::datalog
     void KnowledgeBase::setDerivedFactLimit(std::size_t n)
     {
         impl_->limit = n;
+    }
+    void KnowledgeBase::setEvaluationBudget(double seconds, std::size_t bytes)
+    {
+        if (!(seconds > 0.0) || bytes == 0)
+            throw std::invalid_argument("setEvaluationBudget: the time and the memory must be positive");
+        impl_->timeLimit = seconds;
+        impl_->memoryLimit = bytes;
+    }
+
+    std::size_t KnowledgeBase::Impl::storageBytes() const
+    {
+        std::size_t bytes = provData.capacity() * sizeof(std::uint32_t);
+        for (const auto &r : rels)
+        {
+            bytes += r.data.capacity() * sizeof(std::uint32_t) + r.table.capacity() * sizeof(std::uint64_t) +
+                     r.prov.capacity() * sizeof(std::uint32_t);
+            for (const auto &kv : r.indexes)
+                bytes += kv.second->table.capacity() * sizeof(std::uint64_t) +
+                         kv.second->next.capacity() * sizeof(std::uint32_t);
+        }
+        // An interned value: the value, its text, and a node of the hash map (value, id, next pointer, hash).
+        bytes += values.values.capacity() * sizeof(Value);
+        bytes += values.map.size() * (sizeof(Value) + 2 * sizeof(void *) + sizeof(std::uint32_t)) +
+                 values.map.bucket_count() * sizeof(void *) + values.textBytes;
+        return bytes;
     }
     void KnowledgeBase::setProvenance(bool on)
     {

@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the state behind KnowledgeBase (program, base facts, compiled rules, relations).
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <set>
@@ -76,11 +77,14 @@ namespace ompl_semantic::datalog
             };
             std::vector<Value> values;
             std::unordered_map<Value, std::uint32_t, H> map;
+            std::size_t textBytes = 0;  // heap bytes of the texts of values and of their map keys
             std::uint32_t intern(const Value &v)
             {
                 auto it = map.find(v);
                 if (it != map.end())
                     return it->second;
+                if (v.text().size() >= 16)  // beyond the small-string buffer: a heap copy in values, one in map
+                    textBytes += 2 * (v.text().size() + 1);
                 auto id = static_cast<std::uint32_t>(values.size());
                 values.push_back(v);
                 map.emplace(v, id);
@@ -296,6 +300,9 @@ namespace ompl_semantic::datalog
         std::map<std::string, std::uint32_t> labelSources;
         std::map<std::string, detail::HostPred> hosts;
         std::size_t limit = 100000000;
+        /** The evaluation budget (KnowledgeBase::setEvaluationBudget, options: time_limit, memory_limit). */
+        double timeLimit = 3.0;                     // seconds of evaluate(), wall clock
+        std::size_t memoryLimit = std::size_t(1) << 30;  // bytes of the engine's own fact storage
         bool provenance = true;
 
         // ---- evaluation state ----
@@ -306,6 +313,12 @@ namespace ompl_semantic::datalog
         std::vector<detail::CompiledRule> compiled;
         detail::BigVector<std::uint32_t> provData;
         std::size_t derived = 0;
+        std::chrono::steady_clock::time_point evaluationStart;
+        std::size_t nextMemoryCheck = 0;  // the derived-fact count at which storageBytes() is measured next
+
+        /** \brief The bytes the engine holds for facts: tuples, hash tables, indexes, provenance, interned values.
+            Counted from the containers' capacities (deterministic), not read from the process. */
+        std::size_t storageBytes() const;
 
         void error(const SourceLocation &loc, const std::string &msg, const std::string &ruleId = "")
         {

@@ -1,7 +1,9 @@
 // Reads knowledge files (YAML) into the program held by KnowledgeBase::Impl.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -668,7 +670,7 @@ namespace ompl_semantic::datalog
                     err(n, "options must be a map");
                 else
                 {
-                    checkKeys(n, {"derived_fact_limit", "provenance"}, "options");
+                    checkKeys(n, {"derived_fact_limit", "provenance", "time_limit", "memory_limit"}, "options");
                     try
                     {
                         if (n["derived_fact_limit"])
@@ -680,6 +682,36 @@ namespace ompl_semantic::datalog
                     {
                         err(n, "options: derived_fact_limit must be a count and provenance a boolean");
                     }
+                    // The evaluation budget: seconds of wall-clock time and MiB of fact storage, both positive.
+                    auto positive = [&](const char *key, double &out) {
+                        const YAML::Node v = n[key];
+                        if (!v)
+                            return false;
+                        double x = 0.0;
+                        bool ok = v.IsScalar();
+                        try
+                        {
+                            x = ok ? v.as<double>() : 0.0;
+                        }
+                        catch (const YAML::Exception &)
+                        {
+                            ok = false;
+                        }
+                        if (!ok || !std::isfinite(x) || x <= 0.0)
+                        {
+                            err(v, std::string("options: ") + key + " must be a positive number (" +
+                                       (std::string(key) == "time_limit" ? "seconds" : "MiB") + "), not '" +
+                                       (v.IsScalar() ? v.Scalar() : std::string("a collection")) + "'");
+                            return false;
+                        }
+                        out = x;
+                        return true;
+                    };
+                    double x = 0.0;
+                    if (positive("time_limit", x))
+                        kb.timeLimit = x;
+                    if (positive("memory_limit", x))
+                        kb.memoryLimit = static_cast<std::size_t>(std::min(x, 1e12) * 1024.0 * 1024.0);
                 }
             }
             if (const YAML::Node n = root["relations"]; n && !n.IsNull())

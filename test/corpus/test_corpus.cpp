@@ -9,7 +9,9 @@
 // A case is NAME.yaml with NAME.err beside it: one regex per line, each must be found in stderr. Files whose
 // name starts with '_' are helpers (imported rules, scenes), not cases. NAME.noloc marks a case whose input
 // has no position to report (an empty file); every other message must hold file:line:col.
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -366,6 +368,28 @@ TEST(Corpus, MissingSceneFileAndDirectory)
     r = runCli("check " + quote(corpusDir / "mesh" / "data"), "2>&1 >/dev/null");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("directory"), std::string::npos) << r.output;
+}
+
+// A rule that never terminates ends with the default budget (issue #13: it once ran 3 min and grew to 20.5 GB):
+// a located error, exit 2, and the peak resident memory of the CLI below about 1 GB. Not a timing test: the
+// 120 s kill only catches a hang.
+TEST(Corpus, RunawayRuleEndsWithinTheDefaultBudget)
+{
+    const std::string command = "timeout -s KILL 120 '" + std::string(OMPL_SEMANTIC_CLI) + "' query --no-shipped " +
+                                quote(corpusDir / "knowledge" / "runaway_default.yaml") + " >/dev/null 2>&1";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0)
+    {
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char *>(nullptr));
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage usage = {};
+    ASSERT_EQ(wait4(pid, &status, 0, &usage), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << "137 means killed after 120 s: the budget did not stop the rule";
+    EXPECT_LT(usage.ru_maxrss, 1200L * 1024) << "peak resident set size (KiB) of the CLI";
 }
 
 class ShippedScene : public ::testing::TestWithParam<std::pair<std::string, std::pair<int, int>>>

@@ -225,7 +225,6 @@ TEST(KnowledgeBase, MalformedInputsGiveDiagnosticsNotCrashes)
         "imports: nothing\n",
         "imports:\n  - [a]\n",
         "rules:\n  - p(?x) :- not q(?x).\n  - q(?x) :- not p(?x).\n",
-        "facts:\n  - p(a)\nrules:\n  - q(?x, ?y) :- p(?x), ?y = ?x + 1.\n  - r(?x) :- p(?x), ?x < 1, ?x / 0 = 3.\n",
     };
     for (const char *in : inputs)
     {
@@ -240,4 +239,76 @@ TEST(KnowledgeBase, MalformedInputsGiveDiagnosticsNotCrashes)
                 EXPECT_EQ(d.str().rfind("bad.yaml", 0), 0u) << d.str();
         }
     }
+}
+
+// Arithmetic on a value that is not a number, a division by zero and a result that is not finite are located
+// errors at the rule (once per rule, with the values), not matches dropped in silence.
+TEST(KnowledgeBase, ArithmeticFaultsAreLocatedErrors)
+{
+    KnowledgeBase kb;
+    kb.loadString("facts:\n  - p(a)\n  - n(2)\n  - big(1e308)\nrules:\n"
+                  "  - q(?x, ?y) :- p(?x), ?y = ?x + 1.\n"
+                  "  - r(?y) :- n(?x), ?y = ?x / 0.\n"
+                  "  - s(?y) :- big(?x), ?y = ?x * 10.\n"
+                  "  - t(?y) :- n(?x), ?y = -?x.\n",
+                  "arith.yaml");
+    EXPECT_NO_THROW(kb.evaluate());
+    ASSERT_TRUE(kb.hasErrors());
+    std::vector<std::string> errors;
+    for (const auto &d : kb.diagnostics())
+        if (d.severity == Diagnostic::Severity::Error)
+            errors.push_back(d.str());
+    ASSERT_EQ(errors.size(), 3u) << ::testing::PrintToString(errors);
+    EXPECT_NE(errors[0].find("arith.yaml:6:5: error: arithmetic error in a rule of q: a + 1: a is not a number"),
+              std::string::npos)
+        << errors[0];
+    EXPECT_NE(errors[1].find("arith.yaml:7:5: error: arithmetic error in a rule of r: 2 / 0: division by zero"),
+              std::string::npos)
+        << errors[1];
+    EXPECT_NE(errors[2].find("arith.yaml:8:5: error: arithmetic error in a rule of s: 1e+308 * 10: the result is not a "
+                             "finite number"),
+              std::string::npos)
+        << errors[2];
+    EXPECT_EQ(kb.query("q(?x, ?y)").size(), 0u);
+    EXPECT_EQ(kb.query("t(-2)").size(), 1u);  // the well-typed rule still derives
+}
+
+// The evaluation budget stops a rule that never terminates at the rule, by time or by the engine's storage.
+TEST(KnowledgeBase, EvaluationBudgetStopsARunawayRule)
+{
+    const char *runaway = "facts:\n  - n(0)\nrules:\n  - n(?y) :- n(?x), ?y = ?x + 1.\n";
+    {
+        KnowledgeBase kb;
+        kb.loadString(runaway, "runaway.yaml");
+        kb.setEvaluationBudget(1000.0, std::size_t(8) << 20);
+        try
+        {
+            kb.evaluate();
+            FAIL() << "the memory budget did not stop the rule";
+        }
+        catch (const DatalogError &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("runaway.yaml:4:5: error: memory limit of 8 MiB"), std::string::npos)
+                << e.what();
+        }
+    }
+    {
+        KnowledgeBase kb;
+        kb.loadString(runaway, "runaway.yaml");
+        kb.setEvaluationBudget(0.05, std::size_t(1) << 40);
+        try
+        {
+            kb.evaluate();
+            FAIL() << "the time budget did not stop the rule";
+        }
+        catch (const DatalogError &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("runaway.yaml:4:5: error: evaluation time limit of 0.05 s"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+    KnowledgeBase kb;
+    EXPECT_THROW(kb.setEvaluationBudget(0.0, 1), std::invalid_argument);
+    EXPECT_THROW(kb.setEvaluationBudget(1.0, 0), std::invalid_argument);
 }

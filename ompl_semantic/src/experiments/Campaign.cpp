@@ -20,6 +20,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
@@ -637,6 +638,10 @@ if len(set(c for c, _, _ in points)) >= 2:
             req.displayProgress = false;
             req.saveConsoleOutput = false;
             req.simplify = false;
+            // OMPL's Benchmark stops the planner once the process's resident set has grown by `memory` MB since
+            // benchmark() began, and records the resident set at the end as "memory REAL"; the growth is judged
+            // from the resident set at the start, recorded here.
+            const double memoryAtStart = static_cast<double>(ompl::machine::getProcessMemoryUsage()) / (1024.0 * 1024.0);
             const auto w0 = std::chrono::steady_clock::now();
             bench.benchmark(req);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
@@ -650,6 +655,7 @@ if len(set(c for c, _, _ in points)) >= 2:
             auto properties = data.planners.at(0).runs.at(0);
             properties["seed INTEGER"] = std::to_string(seed);
             properties["run INTEGER"] = std::to_string(u.run);
+            properties["memory at start REAL"] = std::to_string(memoryAtStart);
             // A solved path is judged again, independently of the validator that found it (as `plan` does): the
             // discrete, conservative validator at ten times the resolution. A path that fails is not solved.
             PathRevalidation revalidation;
@@ -849,7 +855,8 @@ if len(set(c for c, _, _ in points)) >= 2:
             auto &e = log.experiment();
             e.name = id;
             e.maxTime = time;
-            e.maxMem = fp.at("memory").get<double>();
+            const double campaignMemory = fp.at("memory").get<double>();
+            e.maxMem = campaignMemory;
             e.runCount = runs;
             e.seed = fp.at("seed").get<std::uint32_t>();
             e.startTime = ompl::time::now();
@@ -864,7 +871,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                 std::string name;
                 bool stock = false;
                 int solved = 0, n = 0, revalidated = 0, rejected = 0;
-                int outOfTime = 0, stoppedEarly = 0;  ///< unsolved runs that reached the limit / returned before it
+                int outOfTime = 0, outOfMemory = 0, stoppedEarly = 0;  ///< unsolved runs: reached the time limit / the memory limit / neither
                 double median = 0, q1 = 0, q3 = 0, samples = 0, checks = 0, length = 0, overshoot = std::nan("");
                 double innerSteps = std::nan("");  ///< median steps that ran the inner planner (strategies only)
                 std::string path;
@@ -892,8 +899,13 @@ if len(set(c for c, _, _ in points)) >= 2:
                         (r > 0 ? s.revalidated : s.rejected) += 1;
                     t.push_back(ok ? number(run, "time REAL") : time);
                     // Why an unsolved run failed: it used its time, or it gave up (or was refused) before the limit.
+                    // The memory limit: OMPL's Benchmark stops the planner when the process has grown by `memory` MB
+                    // since the run began ("memory REAL" is the resident set at the end).
+                    const double grown = number(run, "memory REAL") - number(run, "memory at start REAL");
                     if (!ok)
-                        (number(run, "time REAL") >= 0.99 * time ? s.outOfTime : s.stoppedEarly) += 1;
+                        (number(run, "time REAL") >= 0.99 * time ? s.outOfTime
+                         : grown >= 0.95 * campaignMemory        ? s.outOfMemory
+                                                                 : s.stoppedEarly) += 1;
                     if (!std::isnan(number(run, "inner planner steps INTEGER")))
                         inner.push_back(number(run, "inner planner steps INTEGER"));
                     // Overshoot: how far past the limit a run that reached it returned, solved or not.
@@ -947,14 +959,14 @@ if len(set(c for c, _, _ in points)) >= 2:
                      << (censored(*bestStock) ? "; a lower bound" : "") << ").\n\n";
             body << "| planner | solved | median time (s) | quartiles (s) | x oracle | speed-up over G | speed-up over "
                     "best stock "
-                    "| unsolved: out of time / stopped early | median inner-planner steps "
+                    "| unsolved: out of time / out of memory / stopped early | median inner-planner steps "
                     "| median samples | median collision checks | median path length | max overshoot of the time limit (ms) "
                     "|\n"
                  << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
             for (const auto &s : stats)
                 body << "| " << s.name << " | " << s.solved << "/" << s.n << " | " << fixed(s.median, 3) << " | "
                      << fixed(s.q1, 3) << " - " << fixed(s.q3, 3) << " | " << fixed(s.median / oracleTime, 1) << " | "
-                     << ratio(g, s) << " | " << ratio(bestStock, s) << " | " << s.outOfTime << " / " << s.stoppedEarly
+                     << ratio(g, s) << " | " << ratio(bestStock, s) << " | " << s.outOfTime << " / " << s.outOfMemory << " / " << s.stoppedEarly
                      << " | " << fixed(s.innerSteps, 1) << " | "
                      << fixed(s.samples, 0) << " | "
                      << fixed(s.checks, 0) << " | " << fixed(s.length, 3) << " | " << fixed(s.overshoot * 1e3, 1)

@@ -88,6 +88,13 @@ namespace ompl_semantic::datalog
 
         /** \brief Maximum number of derived facts (default 10^8); evaluate() throws when it is hit. */
         void setDerivedFactLimit(std::size_t n);
+        /** \brief The budget of evaluate(): at most \a seconds of wall-clock time (default 3) and at most \a bytes of
+            fact storage (default 1 GiB: tuples, hash tables, indexes, provenance and interned values, counted by the
+            engine from its containers, so the same program stops at the same fact). evaluate() throws a located
+            DatalogError at the rule being evaluated when either is exceeded, so that a rule that never terminates
+            ends in seconds instead of exhausting the machine. Knowledge files may set them (options: time_limit,
+            memory_limit in MiB). \throws std::invalid_argument unless both are positive. */
+        void setEvaluationBudget(double seconds, std::size_t bytes);
         /** \brief Provenance recording for why() (on by default). */
         void setProvenance(bool on);
 
@@ -100,7 +107,7 @@ namespace ompl_semantic::datalog
             if no error was found so far, evaluates it from the base facts and runs the constraints and
             cardinality checks. Findings go to diagnostics(). Can be called again after adding facts
             (evaluation restarts from the base facts).
-            \throws DatalogError when the derived-fact limit is hit. */
+            \throws DatalogError when the derived-fact limit or the evaluation budget is hit. */
         void evaluate();
         bool evaluated() const;
 
