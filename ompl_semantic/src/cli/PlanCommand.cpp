@@ -76,11 +76,22 @@ namespace ompl_semantic::cli
             }
         }
 
+        // The phases of the whole time a user waits (seconds, wall clock): what `--json` reports as "phases".
+        const auto wait0 = std::chrono::steady_clock::now();
+        auto lap = [last = wait0]() mutable {
+            const auto now = std::chrono::steady_clock::now();
+            const double s = std::chrono::duration<double>(now - last).count();
+            last = now;
+            return s;
+        };
         std::shared_ptr<const Environment> env = Environment::load(exp.scenePath);
+        const double modelTime = lap();
         const datalog::KnowledgeBase kb = buildKnowledge(*env, exp.actions, exp.knowledge);
+        const double knowledgeTime = lap();
         auto si = makeSpaceInformation(*env, action.object);
         QueryConstructor ppqc(*env, kb);
         PathPlanningQueryPtr query = ppqc.construct(action, si, seed);
+        const double queryTime = lap();
 
         auto planner = std::make_shared<MultiLevelPlanner>(si, env, strategy, strategyOptions(strategy));
         planner->setInnerPlanner(inner);
@@ -101,6 +112,7 @@ namespace ompl_semantic::cli
         }
         planner->setProblemDefinition(query);
         planner->setup();
+        const double setupTime = lap();
         const auto t0 = std::chrono::steady_clock::now();
         const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -130,6 +142,7 @@ namespace ompl_semantic::cli
             if (!revalidated)
                 solved = false;
         }
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - wait0).count();
         const auto &props = planner->runProperties();
         auto prop = [&](const std::string &k) -> std::string {
             auto it = props.find(k);
@@ -157,6 +170,10 @@ namespace ompl_semantic::cli
             j["goal_place"] = query->goalPlace;
             j["steps"] = planner->stepReports();
             j["properties"] = props;
+            // Everything from reading the scene to the re-validated path, phase by phase; `time` is solve only.
+            j["phases"] = {{"model", modelTime},         {"knowledge", knowledgeTime}, {"query", queryTime},
+                           {"planner_setup", setupTime}, {"solve", elapsed},           {"revalidation", revalidationTime},
+                           {"total", total}};
             std::cout << j.dump(2) << "\n";
         }
         else
@@ -175,6 +192,9 @@ namespace ompl_semantic::cli
                 std::printf(", path length %.4f, %zu states, re-validated at 10x resolution: %s, written to %s", length,
                             states, revalidated ? "ok" : ("FAILED: " + revalidationProblem).c_str(), pathFile.c_str());
             std::printf("\n");
+            std::printf("wall clock %.3f s: model %.3f, knowledge %.3f, query %.3f, planner setup %.3f, solve %.3f, "
+                        "re-validation %.3f\n",
+                        total, modelTime, knowledgeTime, queryTime, setupTime, elapsed, revalidationTime);
         }
         return solved ? 0 : 1;
     }

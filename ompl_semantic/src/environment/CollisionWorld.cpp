@@ -322,6 +322,10 @@ namespace ompl_semantic
         // while there and rely on collision checks at the finest step, which is the discrete guarantee.
         int skipDistance = 0;
         double step = minStep;
+        // Whether the state at t lies within the free sweep proven by the last distance: then it needs no collision
+        // check (no point has moved more than that distance since a valid state, so no surface was crossed and the
+        // body cannot have entered solid material either), only the distance that sets the next step.
+        bool covered = false;
         for (unsigned iteration = 1;; ++iteration)
         {
             if (abandon_ && iteration % 32 == 0 && abandon_())
@@ -330,7 +334,7 @@ namespace ompl_semantic
                 break;
             }
             si_->getStateSpace()->interpolate(s1, s2, t, s);
-            if (!si_->isValid(s))
+            if (covered ? !si_->satisfiesBounds(s) : !si_->isValid(s))
             {
                 ok = false;
                 // A long step was justified by the distance at lastOk, so everything short of t is free: the last
@@ -343,6 +347,7 @@ namespace ompl_semantic
                 }
                 break;
             }
+            covered = false;
             if (skipDistance > 0)
             {
                 --skipDistance;
@@ -351,7 +356,10 @@ namespace ompl_semantic
             else
             {
                 const double d = world_->distance(stateToPose(s));
-                step = std::max(minStep, d / sweep);
+                // A margin of 1 % on the proven sweep against rounding in the interpolation.
+                const double free = 0.99 * d / sweep;
+                covered = free >= minStep;
+                step = covered ? free : minStep;
                 if (d < 4.0 * resolution_)
                     skipDistance = 64;
             }

@@ -1,6 +1,7 @@
 #include "ompl_semantic/validators/SweptMotionValidator.h"
 
 #include <chrono>
+#include <future>
 #include <cmath>
 
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -138,19 +139,28 @@ namespace ompl_semantic
                 r.problem = "state " + std::to_string(k) + " is invalid";
             }
         }
+        // Each motion in two halves checked at once, on two threads (the validator is thread-safe; the halves of
+        // an SE(3) interpolation are the interpolations between its ends and its midpoint).
+        ompl::base::State *m = si->allocState();
         for (std::size_t k = 0; k + 1 < path.getStateCount() && r.valid; ++k)
         {
             // Copy through the pose: the path may belong to another (equivalent) SE(3) space.
             poseToState(stateToPose(path.getState(k)), a);
             poseToState(stateToPose(path.getState(k + 1)), b);
-            std::pair<ompl::base::State *, double> last(nullptr, 0.0);
-            if (!validator->checkMotion(a, b, last))
+            space->interpolate(a, b, 0.5, m);
+            std::pair<ompl::base::State *, double> lastFirst(nullptr, 0.0), lastSecond(nullptr, 0.0);
+            auto second = std::async(std::launch::async, [&] { return validator->checkMotion(m, b, lastSecond); });
+            const bool firstValid = validator->checkMotion(a, m, lastFirst);
+            const bool secondValid = second.get();
+            if (!firstValid || !secondValid)
             {
                 r.valid = false;
+                const double t = !firstValid ? 0.5 * lastFirst.second : 0.5 + 0.5 * lastSecond.second;
                 r.problem = "motion " + std::to_string(k) + " -> " + std::to_string(k + 1) + " collides at t = " +
-                            std::to_string(last.second);
+                            std::to_string(t);
             }
         }
+        si->freeState(m);
         si->freeState(a);
         si->freeState(b);
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
