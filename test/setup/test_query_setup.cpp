@@ -69,9 +69,11 @@ TEST(QuerySetup, BenchmarkWithOmplsDefaultRequestSimplifiesEverySolution)
     }
     EXPECT_EQ(checked.size(), 4u);
     // GTO's path (straight motions) survives simplification under the independent check. GO's is smoothed
-    // with rotations, which the planning validator checks at the planning resolution only: a simplified GO
-    // path failed the 10x check in one CI run (a graze thinner than the resolution), so it is counted, not
-    // required, until the simplifier's motions are checked as finely as bench's re-validation.
+    // with rotations, and OMPL 1.5.2's PathSimplifier checks every motion it makes with the path's own space
+    // information (path.getSpaceInformation(), the planner's validator), not with the one it was built with:
+    // a rotating motion is checked at the planning resolution, and a collision shorter than one step of it
+    // can pass (one simplified GO path of about ten penetrated the sorter's wall over 0.7 % of a 2.7 mm
+    // motion, between two checks 7 % apart). So GO's are counted, not required; see QuerySetup.h.
     EXPECT_EQ(std::count(checked.begin(), checked.end(), "GTO: valid"), 2);
 }
 

@@ -23,8 +23,11 @@ namespace ompl_semantic
         otherwise has none, and Benchmark (whose default Request simplifies every solution) dereferenced the
         missing simplifier on the first solved run. This class makes the simplifier for the query's goal when it
         is built, and makes it again in setup() whenever the problem definition's goal is no longer the one the
-        simplifier was made for. The simplifier checks motions with the space information's motion validator,
-        so a simplified path carries the same guarantee as the planner's.
+        simplifier was made for. OMPL 1.5.2's simplifier checks the motions it makes with the path's own space
+        information, the planner's: a simplified path carries the planner's guarantee (translations exact, each
+        rotating motion checked so that no point moves more than the motion resolution between two checks), not
+        the finer one of the re-validation that `plan` and `bench` apply to their (unsimplified) paths. A user who
+        needs the finer one re-validates after simplifying, with revalidatePath().
 
         Lifetime: the setup owns (shares) its space information, its query and, when it has one, the
         environment; the planners allocateStrategy() returns share the environment too. So a QuerySetup, or a
