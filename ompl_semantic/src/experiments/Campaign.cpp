@@ -553,8 +553,19 @@ if len(set(c for c, _, _ in points)) >= 2:
         std::optional<datalog::KnowledgeBase> kb;
         if (!todo.empty())
         {
+            // The phases a user waits for before any planner runs, once per campaign process (phases.json; the
+            // first process of a campaign writes it, shards and resumed runs keep it).
+            const auto m0 = std::chrono::steady_clock::now();
             env = Environment::load(exp.scenePath);
+            const auto m1 = std::chrono::steady_clock::now();
             kb.emplace(buildKnowledge(*env, exp.actions, exp.knowledge));
+            const auto m2 = std::chrono::steady_clock::now();
+            if (!fs::exists(out / "phases.json"))
+                writeAtomically(out / "phases.json",
+                                json{{"model", std::chrono::duration<double>(m1 - m0).count()},
+                                     {"knowledge", std::chrono::duration<double>(m2 - m1).count()}}
+                                        .dump(2) +
+                                    "\n");
         }
         // Runs in run-major order (run 0 of every action and planner, then run 1, ...), so that a campaign cut
         // short has every pair at the same number of runs, give or take one.
@@ -621,7 +632,9 @@ if len(set(c for c, _, _ in points)) >= 2:
             const CampaignPlanner &p = campaign.planners[u.planner];
             const std::uint32_t seed = runSeed(campaign.seed, action.id, p.name, u.run);
             reseed(seed);
+            const auto q0 = std::chrono::steady_clock::now();
             PathPlanningQueryPtr query = ppqc.construct(action, si, seed);
+            const double queryTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - q0).count();
             // An explicit objective whose first solution satisfies it: BIT* would otherwise install one with
             // threshold 0 on the shared problem and make every later planner run to the limit. Its informed
             // sampler is bounded (see BoundedInformedPathLength: OMPL 1.5.2's BIT* loops forever without it).
@@ -656,6 +669,7 @@ if len(set(c for c, _, _ in points)) >= 2:
             properties["seed INTEGER"] = std::to_string(seed);
             properties["run INTEGER"] = std::to_string(u.run);
             properties["memory at start REAL"] = std::to_string(memoryAtStart);
+            properties["query time REAL"] = std::to_string(queryTime);
             // A solved path is judged again, independently of the validator that found it (as `plan` does): the
             // discrete, conservative validator at ten times the resolution. A path that fails is not solved.
             PathRevalidation revalidation;
@@ -784,6 +798,14 @@ if len(set(c for c, _, _ in points)) >= 2:
         const json &actions = fp.at("actions");
         const json &planners = fp.at("planners");
 
+        // Model and knowledge, built once per campaign (phases.json, absent in directories of older binaries).
+        double modelTime = std::nan(""), knowledgeTime = std::nan("");
+        if (fs::exists(dir / "phases.json"))
+        {
+            const json ph = readJson(dir / "phases.json");
+            modelTime = ph.value("model", std::nan(""));
+            knowledgeTime = ph.value("knowledge", std::nan(""));
+        }
         std::ostringstream body;
         std::size_t present = 0;
         std::vector<std::string> logs, missing;
@@ -874,6 +896,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                 int outOfTime = 0, outOfMemory = 0, stoppedEarly = 0;  ///< unsolved runs: reached the time limit / the memory limit / neither
                 double median = 0, q1 = 0, q3 = 0, samples = 0, checks = 0, length = 0, overshoot = std::nan("");
                 double innerSteps = std::nan("");  ///< median steps that ran the inner planner (strategies only)
+                double endToEnd = std::nan("");    ///< model + knowledge + median over runs of (query + solve)
                 std::string path;
             };
             std::vector<Stats> stats;
@@ -885,7 +908,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                 Stats s;
                 s.name = pr.name;
                 s.stock = pr.stock;
-                std::vector<double> t, samples, checks, length, inner;
+                std::vector<double> t, samples, checks, length, inner, waited;
                 for (const auto &rec : pr.runs)
                 {
                     const auto run = rec.at("properties").get<ompl::tools::Benchmark::RunProperties>();
@@ -898,6 +921,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                     if (const double r = number(run, "revalidated BOOLEAN"); !std::isnan(r))
                         (r > 0 ? s.revalidated : s.rejected) += 1;
                     t.push_back(ok ? number(run, "time REAL") : time);
+                    if (!std::isnan(number(run, "query time REAL")))
+                        waited.push_back(number(run, "query time REAL") + t.back());
                     // Why an unsolved run failed: it used its time, or it gave up (or was refused) before the limit.
                     // The memory limit: OMPL's Benchmark stops the planner when the process has grown by `memory` MB
                     // since the run began ("memory REAL" is the resident set at the end).
@@ -921,6 +946,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                         s.path = rec.at("path").get<std::string>();
                 }
                 s.median = median(t);
+                if (!waited.empty())
+                    s.endToEnd = modelTime + knowledgeTime + median(waited);
                 s.q1 = quantile(t, 0.25);
                 s.q3 = quantile(t, 0.75);
                 s.samples = median(samples);
@@ -953,6 +980,13 @@ if len(set(c for c, _, _ in points)) >= 2:
                 if (s.stock && (!bestStock || s.median < bestStock->median))
                     bestStock = &s;
             }
+            if (!std::isnan(modelTime))
+                body << "The environment model took " << fixed(modelTime, 3) << " s and the knowledge (rules) "
+                     << fixed(knowledgeTime, 3) << " s, once per campaign; every run then builds its query. The times "
+                     << "of the table are solve time only; *end to end* adds the model, the knowledge and the run's "
+                     << "query: what one `plan` waits before the re-validation. The stock planners get the same "
+                     << "query (its goal region), so theirs include it too; a stock OMPL program would not build the "
+                     << "model, so compare their solve time with the strategies' end to end for the fair speed-up.\n\n";
             if (bestStock)
                 body << "Best stock planner: " << bestStock->name << " (median " << fixed(bestStock->median, 3)
                      << " s, " << bestStock->solved << "/" << bestStock->n << " solved"
@@ -961,8 +995,8 @@ if len(set(c for c, _, _ in points)) >= 2:
                     "best stock "
                     "| unsolved: out of time / out of memory / stopped early | median inner-planner steps "
                     "| median samples | median collision checks | median path length | max overshoot of the time limit (ms) "
-                    "|\n"
-                 << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                    "| median end to end (s) |\n"
+                 << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
             for (const auto &s : stats)
                 body << "| " << s.name << " | " << s.solved << "/" << s.n << " | " << fixed(s.median, 3) << " | "
                      << fixed(s.q1, 3) << " - " << fixed(s.q3, 3) << " | " << fixed(s.median / oracleTime, 1) << " | "
@@ -970,7 +1004,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                      << " | " << fixed(s.innerSteps, 1) << " | "
                      << fixed(s.samples, 0) << " | "
                      << fixed(s.checks, 0) << " | " << fixed(s.length, 3) << " | " << fixed(s.overshoot * 1e3, 1)
-                     << " |\n";
+                     << " | " << fixed(s.endToEnd, 3) << " |\n";
 
             {
                 int checked = 0, rejected = 0;

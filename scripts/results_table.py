@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""One side-by-side table per campaign from the run records of several `ompl-semantic bench` output directories.
+
+Campaigns measured in parts (GTO at 20 x 60 s in one directory, the other planners at a shorter limit in another)
+are joined by campaign name: each DIR holds one sub-directory per campaign (CAMPAIGN/runs/ACTION/PLANNER/RUN.json,
+as bench writes them). Every figure is solve time only (Benchmark's "time REAL"); an unsolved run is counted at
+its own time limit, so a median of a planner that solved at most half its runs is a lower bound, and so is a
+speed-up over it (marked >=). Usage:
+
+    scripts/results_table.py DIR [DIR ...] > table.md
+"""
+import json
+import pathlib
+import statistics
+import sys
+from collections import defaultdict
+
+
+def load(dirs):
+    """campaign -> action -> planner -> list of (solved, time, limit, revalidated, reason)"""
+    data = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
+    oracle = {}
+    for d in dirs:
+        for campaign in sorted(p for p in pathlib.Path(d).iterdir() if (p / "runs").is_dir()):
+            for rec_file in sorted((campaign / "runs").glob("*/*/*.json")):
+                rec = json.loads(rec_file.read_text())
+                props = rec["properties"]
+                solved = props.get("solved BOOLEAN") == "1" and props.get("approximate solution BOOLEAN", "0") != "1"
+                limit = float(rec["time_limit"])
+                t = float(props["time REAL"]) if solved else limit
+                if solved:
+                    reason = ""
+                elif float(props["time REAL"]) >= 0.99 * limit:
+                    reason = "time"
+                else:
+                    reason = "early"
+                data[campaign.name][rec["action"]][rec["planner"]].append((solved, t, limit, reason))
+            for o in (campaign / "oracle").glob("*.json") if (campaign / "oracle").is_dir() else []:
+                oracle[(campaign.name, o.stem)] = json.loads(o.read_text()).get("seconds")
+    return data, oracle
+
+
+def cell_time(runs):
+    med = statistics.median(t for _, t, _, _ in runs)
+    censored = 2 * sum(1 for s, *_ in runs if not s) >= len(runs)
+    return med, censored
+
+
+def main():
+    data, oracle = load(sys.argv[1:])
+    print("| campaign | action | GTO solved | GTO median (s) | x oracle | best other planner | its solved "
+          "(limit) | its median (s) | GTO speed-up | unsolved runs of the others: out of time / stopped early |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for campaign in sorted(data):
+        for action in sorted(data[campaign]):
+            planners = data[campaign][action]
+            if "GTO" not in planners:
+                continue
+            gto = planners["GTO"]
+            gmed, gcens = cell_time(gto)
+            gsolved = sum(1 for s, *_ in gto if s)
+            best, bmed, bcens = None, None, None
+            out_of_time = early = 0
+            for name, runs in planners.items():
+                if name == "GTO":
+                    continue
+                med, cens = cell_time(runs)
+                out_of_time += sum(1 for *_, r in runs if r == "time")
+                early += sum(1 for *_, r in runs if r == "early")
+                if bmed is None or med < bmed:
+                    best, bmed, bcens = name, med, cens
+            o = oracle.get((campaign, action))
+            xo = f"{gmed / o:.1f}" if o else "-"
+            if best is None:
+                print(f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | - | - | - | - | - |")
+                continue
+            runs = planners[best]
+            bsolved = sum(1 for s, *_ in runs if s)
+            limits = sorted({lim for *_, lim, _ in runs})
+            speed = ("≥" if bcens and not gcens else "") + f"{bmed / gmed:.0f}"
+            print(f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | {best} | {bsolved}/{len(runs)} "
+                  f"({'/'.join(f'{lim:g}' for lim in limits)} s) | {bmed:.3f} | {speed} | {out_of_time} / {early} |")
+
+
+if __name__ == "__main__":
+    main()
