@@ -8,6 +8,7 @@
 
 #include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/features/Features.h"
+#include "ompl_semantic/features/HoleOverlap.h"
 
 namespace ompl_semantic
 {
@@ -126,6 +127,21 @@ namespace ompl_semantic
             return info;
         }
 
+        /** The first two holes of \a b (indices in b.holes) whose free prisms overlap (features::firstOverlap). */
+        std::optional<std::pair<std::size_t, std::size_t>> overlappingHoles(const RigidBody &b)
+        {
+            std::vector<features::HolePrism> prisms;
+            for (const auto &h : b.holes)
+            {
+                features::HolePrism p;
+                for (double z : {h.top, h.floor})
+                    for (const auto &v : h.cut.section.vertices)
+                        p.vertices.push_back(h.frame * Eigen::Vector3d(v.x() + h.cut.center.x(), v.y() + h.cut.center.y(), z));
+                prisms.push_back(std::move(p));
+            }
+            return features::firstOverlap(prisms);
+        }
+
         /** `holes:` of a non-block body: `detect`, or a list of declared holes verified against the mesh. */
         void readMeshHoles(const std::string &file, MapReader &r, RigidBody &b)
         {
@@ -162,6 +178,10 @@ namespace ompl_semantic
                 if (b.holes.empty())
                     r.fail(hs, "holes: detect found no prismatic hole in the mesh" +
                                    (b.featureNotes.empty() ? std::string() : " that the model can use (" + b.featureNotes[0] + ")"));
+                if (const auto pair = overlappingHoles(b))
+                    r.fail(hs, "holes: detect found holes '" + b.holes[pair->first].cut.name + "' and '" +
+                                   b.holes[pair->second].cut.name + "' whose free volumes overlap (intersecting bores), which would make one region two "
+                                   "places; declare the holes the task uses instead");
                 return;
             }
             if (!hs.IsSequence())
@@ -228,6 +248,12 @@ namespace ompl_semantic
                 }
                 b.holes.push_back(info);
             }
+            if (const auto pair = overlappingHoles(b))
+                throw InputError(locationOf(file, hs[pair->second]),
+                                 "body '" + b.name + "': holes '" + b.holes[pair->first].cut.name + "' and '" +
+                                     b.holes[pair->second].cut.name +
+                                     "' overlap: their free volumes intersect, so one region of free space would be two "
+                                     "places");
         }
 
         /** Elements, section and shape of a movable mesh without `elements`, inferred from its mesh. */
