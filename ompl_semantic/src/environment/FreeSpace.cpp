@@ -1,5 +1,6 @@
 #include "ompl_semantic/environment/FreeSpace.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <array>
@@ -15,11 +16,124 @@
 
 namespace ompl_semantic
 {
+    namespace
+    {
+        /** The places (other than the default one) bucketed on a uniform grid over the workspace by their world
+            bounding boxes, so that finding the places at a point or in a box looks at the few places nearby
+            instead of all of them: the octree asks this at every cell. Candidates come in ascending place index,
+            each once; the caller applies the exact test. */
+        class PlaceGrid
+        {
+        public:
+            PlaceGrid(const std::vector<Place> &places, const Eigen::AlignedBox3d &workspace)
+            {
+                bounds_.reserve(places.size());
+                for (const auto &p : places)
+                    bounds_.push_back(p.worldBounds());
+                // The grown box: Place::contains() decides in the place's frame, and a point it accepts may lie
+                // outside the world box computed through the pose by a rounding error.
+                const double grow = 1e-9 * std::max(workspace.sizes().maxCoeff(), 1e-12);
+                box_ = workspace;
+                for (std::size_t i = 1; i < places.size(); ++i)
+                    if (!bounds_[i].isEmpty())
+                        box_.extend(bounds_[i]);
+                box_.min().array() -= grow;
+                box_.max().array() += grow;
+                // About eight buckets per place, cells of equal sides.
+                const Eigen::Vector3d size = box_.sizes();
+                const double target = 8.0 * static_cast<double>(std::max<std::size_t>(places.size(), 1));
+                const double cell = std::cbrt(size.prod() / target);
+                std::size_t total = 1;
+                for (int a = 0; a < 3; ++a)
+                {
+                    dims_[a] = std::clamp(static_cast<long>(std::ceil(size[a] / std::max(cell, 1e-12))), 1L, 256L);
+                    cell_[a] = size[a] / static_cast<double>(dims_[a]);
+                    total *= static_cast<std::size_t>(dims_[a]);
+                }
+                buckets_.resize(total);
+                for (std::size_t i = 1; i < places.size(); ++i)
+                {
+                    if (bounds_[i].isEmpty())
+                        continue;
+                    Eigen::AlignedBox3d b = bounds_[i];
+                    b.min().array() -= grow;
+                    b.max().array() += grow;
+                    forEachBucket(b, [&](std::size_t c) { buckets_[c].push_back(static_cast<int>(i)); });
+                }
+                stamp_.assign(places.size(), 0);
+            }
+
+            const Eigen::AlignedBox3d &bounds(int place) const { return bounds_[static_cast<std::size_t>(place)]; }
+
+            /** The places whose grown box holds \a p (and some others near it); false if \a p lies outside the
+                grid, where the caller must look at every place. */
+            bool candidatesAt(const Eigen::Vector3d &p, const std::vector<int> *&out) const
+            {
+                if (!box_.contains(p))
+                    return false;
+                out = &buckets_[index(key(p))];
+                return true;
+            }
+
+            /** The places whose grown box meets \a box, ascending. */
+            const std::vector<int> &candidatesIn(const Eigen::AlignedBox3d &box) const
+            {
+                found_.clear();
+                ++round_;
+                forEachBucket(box, [&](std::size_t c) {
+                    for (int i : buckets_[c])
+                        if (stamp_[static_cast<std::size_t>(i)] != round_)
+                        {
+                            stamp_[static_cast<std::size_t>(i)] = round_;
+                            found_.push_back(i);
+                        }
+                });
+                std::sort(found_.begin(), found_.end());
+                return found_;
+            }
+
+        private:
+            std::array<long, 3> key(const Eigen::Vector3d &p) const
+            {
+                std::array<long, 3> k{};
+                for (int a = 0; a < 3; ++a)
+                    k[a] = std::clamp(static_cast<long>(std::floor((p[a] - box_.min()[a]) / cell_[a])), 0L, dims_[a] - 1);
+                return k;
+            }
+            std::size_t index(const std::array<long, 3> &k) const
+            {
+                return static_cast<std::size_t>((k[0] * dims_[1] + k[1]) * dims_[2] + k[2]);
+            }
+            template <typename F>
+            void forEachBucket(const Eigen::AlignedBox3d &b, F &&f) const
+            {
+                if (b.isEmpty() || !b.intersects(box_))
+                    return;
+                const std::array<long, 3> k0 = key(b.min()), k1 = key(b.max());
+                for (long x = k0[0]; x <= k1[0]; ++x)
+                    for (long y = k0[1]; y <= k1[1]; ++y)
+                        for (long z = k0[2]; z <= k1[2]; ++z)
+                            f(index({x, y, z}));
+            }
+            std::vector<Eigen::AlignedBox3d> bounds_;
+            Eigen::AlignedBox3d box_;
+            std::array<long, 3> dims_{1, 1, 1};
+            Eigen::Vector3d cell_ = Eigen::Vector3d::Ones();
+            std::vector<std::vector<int>> buckets_;
+            mutable std::vector<unsigned> stamp_;
+            mutable unsigned round_ = 0;
+            mutable std::vector<int> found_;
+        };
+    }  // namespace
+
     struct FreeSpace::Impl
     {
         std::vector<std::shared_ptr<CollisionBody>> bodies;
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
         fcl::DynamicAABBTreeCollisionManagerd manager;
+        std::unique_ptr<PlaceGrid> places;
+        std::vector<std::vector<int>> placeCells;    ///< free cells of each place, ascending
+        std::vector<std::vector<int>> placeBorders;  ///< borders of each place, ascending
     };
 
     FreeSpace::FreeSpace(const Scene &scene, int maxDepth) : FreeSpace(scene, maxDepth, makeSceneBodies(scene))
@@ -38,15 +152,29 @@ namespace ompl_semantic
             impl_->bodies.push_back(cb);
         }
         impl_->manager.setup();
+        impl_->places = std::make_unique<PlaceGrid>(scene.places, scene.workspace);
         subdivide(scene.workspace, 0);
+        impl_->placeCells.resize(scene.places.size());
+        for (std::size_t i = 0; i < cells_.size(); ++i)
+            if (cells_[i].state == Cell::State::Free && cells_[i].place >= 0 &&
+                cells_[i].place < static_cast<int>(scene.places.size()))
+                impl_->placeCells[static_cast<std::size_t>(cells_[i].place)].push_back(static_cast<int>(i));
         deriveBorders();
     }
 
     int FreeSpace::placeAt(const Eigen::Vector3d &p) const
     {
-        for (std::size_t i = 1; i < scene_.places.size(); ++i)
-            if (scene_.places[i].contains(p))
-                return static_cast<int>(i);
+        const std::vector<int> *candidates = nullptr;
+        if (!impl_->places->candidatesAt(p, candidates))
+        {
+            for (std::size_t i = 1; i < scene_.places.size(); ++i)
+                if (scene_.places[i].contains(p))
+                    return static_cast<int>(i);
+            return 0;
+        }
+        for (int i : *candidates)  // ascending: the first place that contains p, as in a scan of all
+            if (scene_.places[static_cast<std::size_t>(i)].contains(p))
+                return i;
         return 0;
     }
 
@@ -83,10 +211,17 @@ namespace ompl_semantic
                     if (placeAt(q) != place)
                         split = true;
                 }
-                for (std::size_t i = 1; i < scene_.places.size() && !split; ++i)
-                    if (scene_.places[i].worldBounds().intersects(box) && !scene_.places[i].worldBounds().contains(box) &&
-                        place != static_cast<int>(i))
-                        split = scene_.places[i].worldBounds().intersection(box).volume() > 0.0;
+                if (!split)
+                    for (int i : impl_->places->candidatesIn(box))
+                    {
+                        const Eigen::AlignedBox3d &bounds = impl_->places->bounds(i);
+                        if (bounds.intersects(box) && !bounds.contains(box) && place != i &&
+                            bounds.intersection(box).volume() > 0.0)
+                        {
+                            split = true;
+                            break;
+                        }
+                    }
             }
         }
         if (split)
@@ -114,11 +249,9 @@ namespace ompl_semantic
 
     std::vector<int> FreeSpace::placeCells(int place) const
     {
-        std::vector<int> out;
-        for (std::size_t i = 0; i < cells_.size(); ++i)
-            if (cells_[i].state == Cell::State::Free && cells_[i].place == place)
-                out.push_back(static_cast<int>(i));
-        return out;
+        if (place < 0 || place >= static_cast<int>(impl_->placeCells.size()))
+            return {};
+        return impl_->placeCells[static_cast<std::size_t>(place)];
     }
 
     double FreeSpace::placeVolume(int place) const
@@ -139,11 +272,9 @@ namespace ompl_semantic
 
     std::vector<int> FreeSpace::bordersOf(int place) const
     {
-        std::vector<int> out;
-        for (std::size_t i = 0; i < borders_.size(); ++i)
-            if (borders_[i].placeA == place || borders_[i].placeB == place)
-                out.push_back(static_cast<int>(i));
-        return out;
+        if (place < 0 || place >= static_cast<int>(impl_->placeBorders.size()))
+            return {};
+        return impl_->placeBorders[static_cast<std::size_t>(place)];
     }
 
     void FreeSpace::deriveBorders()
@@ -173,9 +304,18 @@ namespace ompl_semantic
                 const double eps = 1e-4 * scene_.workspace.sizes().maxCoeff();
                 int outside = 0;
                 const Eigen::Vector3d probe = m.center + m.out * eps;
-                for (std::size_t j = 1; j < places.size(); ++j)
-                    if (j != i && places[j].contains(probe))
-                        outside = static_cast<int>(j);
+                // The last place other than the hole that holds the probe.
+                const std::vector<int> *candidates = nullptr;
+                if (impl_->places->candidatesAt(probe, candidates))
+                {
+                    for (int j : *candidates)
+                        if (j != static_cast<int>(i) && places[static_cast<std::size_t>(j)].contains(probe))
+                            outside = j;
+                }
+                else
+                    for (std::size_t j = 1; j < places.size(); ++j)
+                        if (j != i && places[j].contains(probe))
+                            outside = static_cast<int>(j);
                 Border b;
                 b.placeA = outside;
                 b.placeB = static_cast<int>(i);
@@ -253,10 +393,20 @@ namespace ompl_semantic
                 b.extent = std::max(b.extent, (f.first - b.center).norm());
             borders_.push_back(b);
         }
+        impl_->placeBorders.assign(places.size(), {});
+        for (std::size_t i = 0; i < borders_.size(); ++i)
+        {
+            const Border &b = borders_[i];
+            for (int p : {b.placeA, b.placeB})
+                if (p >= 0 && p < static_cast<int>(places.size()) &&
+                    (impl_->placeBorders[static_cast<std::size_t>(p)].empty() ||
+                     impl_->placeBorders[static_cast<std::size_t>(p)].back() != static_cast<int>(i)))
+                    impl_->placeBorders[static_cast<std::size_t>(p)].push_back(static_cast<int>(i));
+        }
         // Graph arcs: every pair of borders of the same place.
         for (std::size_t p = 0; p < places.size(); ++p)
         {
-            const auto bs = bordersOf(static_cast<int>(p));
+            const auto &bs = impl_->placeBorders[p];
             for (std::size_t i = 0; i < bs.size(); ++i)
                 for (std::size_t j = i + 1; j < bs.size(); ++j)
                     edges_.push_back({bs[i], bs[j], static_cast<int>(p),

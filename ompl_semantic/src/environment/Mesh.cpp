@@ -1,6 +1,7 @@
 #include "ompl_semantic/environment/Mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -149,10 +150,103 @@ namespace ompl_semantic
         triangles = tris;
     }
 
+    namespace
+    {
+        /** The vertices of a mesh bucketed on a uniform grid over their bounds, about one per cell, for the
+            vertices near a segment: what a T-junction split looks at, without scanning every vertex per edge. */
+        class VertexGrid
+        {
+        public:
+            VertexGrid(const std::vector<Eigen::Vector3d> &vertices) : vertices_(vertices)
+            {
+                for (const auto &v : vertices)
+                    bounds_.extend(v);
+                if (vertices.empty())
+                    return;
+                const Eigen::Vector3d size = bounds_.sizes();
+                const double largest = std::max(size.maxCoeff(), 1e-12);
+                // Cells of equal sides, about one vertex per cell for a mesh that fills its box; flat meshes
+                // (a board) get as many cells in their plane.
+                double volume = 1.0;
+                for (int a = 0; a < 3; ++a)
+                    volume *= std::max(size[a], 1e-3 * largest);
+                cell_ = std::max(std::cbrt(volume / static_cast<double>(vertices.size())), 1e-12);
+                std::size_t total = 1;
+                for (int a = 0; a < 3; ++a)
+                {
+                    dims_[a] = std::clamp(static_cast<long>(std::ceil(size[a] / cell_)), 1L, 1024L);
+                    total *= static_cast<std::size_t>(dims_[a]);
+                }
+                std::vector<std::size_t> cellOf(vertices.size());
+                start_.assign(total + 1, 0);
+                for (std::size_t i = 0; i < vertices.size(); ++i)
+                {
+                    std::array<long, 3> k = key(vertices[i]);
+                    cellOf[i] = index(k);
+                    ++start_[cellOf[i] + 1];
+                }
+                for (std::size_t c = 0; c < total; ++c)
+                    start_[c + 1] += start_[c];
+                items_.resize(vertices.size());
+                std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+                for (std::size_t i = 0; i < vertices.size(); ++i)
+                    items_[fill[cellOf[i]]++] = static_cast<int>(i);
+            }
+
+            /** Calls \a f(v) for every vertex v in the box [lo - margin, hi + margin] (and a few around it). */
+            template <typename F>
+            void forEachNear(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double margin, F &&f) const
+            {
+                if (items_.empty())
+                    return;
+                const Eigen::Vector3d lo = a.cwiseMin(b).array() - margin, hi = a.cwiseMax(b).array() + margin;
+                const std::array<long, 3> k0 = key(lo), k1 = key(hi);
+                for (long x = k0[0]; x <= k1[0]; ++x)
+                    for (long y = k0[1]; y <= k1[1]; ++y)
+                        for (long z = k0[2]; z <= k1[2]; ++z)
+                        {
+                            const std::size_t c = index({x, y, z});
+                            for (std::size_t i = start_[c]; i < start_[c + 1]; ++i)
+                                f(items_[i]);
+                        }
+            }
+
+        private:
+            std::array<long, 3> key(const Eigen::Vector3d &p) const
+            {
+                std::array<long, 3> k{};
+                for (int a = 0; a < 3; ++a)
+                {
+                    // Clamped: a query box that reaches beyond the bounds sees the border cells, which hold
+                    // every vertex out there (none).
+                    const double t = std::floor((p[a] - bounds_.min()[a]) / cell_);
+                    k[a] = static_cast<long>(std::clamp(t, 0.0, static_cast<double>(dims_[a] - 1)));
+                }
+                return k;
+            }
+            std::size_t index(const std::array<long, 3> &k) const
+            {
+                return static_cast<std::size_t>((k[0] * dims_[1] + k[1]) * dims_[2] + k[2]);
+            }
+            const std::vector<Eigen::Vector3d> &vertices_;
+            Eigen::AlignedBox3d bounds_;
+            double cell_ = 1.0;
+            std::array<long, 3> dims_{1, 1, 1};
+            std::vector<std::size_t> start_;
+            std::vector<int> items_;
+        };
+    }  // namespace
+
     void TriangleMesh::splitTJunctions(double tolerance)
     {
-        // Split edges at vertices lying on them, until none is left.
+        // Split edges at vertices lying on them, until none is left. A vertex within the tolerance of an edge
+        // lies in the edge's bounding box grown by the tolerance: the grid gives those, a superset, and the
+        // test below decides as it would for every vertex (and the split order does not depend on the order
+        // in which they are found, they are sorted along the edge).
+        const VertexGrid grid(vertices);
+        const double margin = tolerance * (1.0 + 1e-6) + 1e-12;
         bool changed = true;
+        std::vector<std::pair<double, int>> on;
         while (changed)
         {
             changed = false;
@@ -167,18 +261,17 @@ namespace ompl_semantic
                     const Eigen::Vector3d &pa = vertices[a], &pb = vertices[b];
                     const Eigen::Vector3d ab = pb - pa;
                     const double len2 = ab.squaredNorm();
-                    std::vector<std::pair<double, int>> on;
-                    for (std::size_t v = 0; v < vertices.size(); ++v)
-                    {
-                        if (static_cast<int>(v) == a || static_cast<int>(v) == b || static_cast<int>(v) == c)
-                            continue;
+                    on.clear();
+                    grid.forEachNear(pa, pb, margin, [&](int v) {
+                        if (v == a || v == b || v == c)
+                            return;
                         const Eigen::Vector3d ap = vertices[v] - pa;
                         const double s = ap.dot(ab) / len2;
                         if (s <= 1e-9 || s >= 1.0 - 1e-9)
-                            continue;
+                            return;
                         if ((ap - s * ab).norm() <= tolerance)
-                            on.emplace_back(s, static_cast<int>(v));
-                    }
+                            on.emplace_back(s, v);
+                    });
                     if (on.empty())
                         continue;
                     std::sort(on.begin(), on.end());

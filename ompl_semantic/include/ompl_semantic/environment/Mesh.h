@@ -31,7 +31,8 @@ namespace ompl_semantic
         void weld(double tolerance = 1e-9);
         /** \brief Joins vertices closer than \a tolerance and drops the triangles that collapse. */
         void mergeVertices(double tolerance = 1e-9);
-        /** \brief Splits triangle edges at vertices lying on them (O(triangles x vertices) per pass). */
+        /** \brief Splits triangle edges at vertices lying on them; each pass looks at the vertices near each edge
+            (a uniform grid of the vertices), so a pass costs about linear time in the mesh's size. */
         void splitTJunctions(double tolerance = 1e-9);
     };
 
