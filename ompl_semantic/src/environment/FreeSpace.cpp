@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <array>
 #include <map>
+#include <stdexcept>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <boost/graph/detail/d_ary_heap.hpp>
+#include <boost/graph/exception.hpp>
+#include <boost/property_map/property_map.hpp>
+#include <fcl/narrowphase/collision.h>
 #include <fcl/geometry/shape/box.h>
 
 #include "ompl_semantic/environment/CollisionWorld.h"
@@ -130,12 +132,101 @@ namespace ompl_semantic
     {
         std::vector<std::shared_ptr<CollisionBody>> bodies;
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
-        fcl::DynamicAABBTreeCollisionManagerd manager;
+        std::vector<std::vector<Eigen::AlignedBox3d>> triangleBoxes;  ///< per body, world frame
+        std::vector<std::vector<int>> remap;                           ///< per body, scratch of subObject(), -1
+        double margin = 0.0;
         std::unique_ptr<PlaceGrid> places;
         std::vector<std::vector<int>> placeCells;    ///< free cells of each place, ascending
         std::vector<std::vector<int>> placeBorders;  ///< borders of each place, ascending
-    };
 
+        /** A body near an octree cell: the triangles that may touch the cell, and the FCL object that the cell
+            is tested against, the body's own or one built over fewer triangles that hold those. */
+        struct Near
+        {
+            std::size_t body = 0;
+            const fcl::CollisionObjectd *narrow = nullptr;
+            std::shared_ptr<fcl::CollisionObjectd> owned;  ///< narrow, when built for a cell and its children
+            std::size_t narrowTriangles = 0;
+            std::vector<int> triangles;
+        };
+
+        /** The bodies of \a parent whose box meets \a box grown by the margin, each with its triangles whose
+            box does: every triangle FCL could find touching the cell, and every body whose solid can hold its
+            centre. */
+        std::vector<Near> near(const std::vector<Near> &parent, const Eigen::AlignedBox3d &box) const
+        {
+            Eigen::AlignedBox3d grown = box;
+            grown.min().array() -= margin;
+            grown.max().array() += margin;
+            std::vector<Near> out;
+            for (const Near &p : parent)
+            {
+                const fcl::AABBd &aabb = objects[p.body]->getAABB();
+                if (!grown.intersects(Eigen::AlignedBox3d(aabb.min_, aabb.max_)))
+                    continue;
+                Near n;
+                n.body = p.body;
+                n.narrow = p.narrow;
+                n.owned = p.owned;
+                n.narrowTriangles = p.narrowTriangles;
+                const auto &boxes = triangleBoxes[p.body];
+                for (int t : p.triangles)
+                    if (grown.intersects(boxes[static_cast<std::size_t>(t)]))
+                        n.triangles.push_back(t);
+                out.push_back(std::move(n));
+            }
+            return out;
+        }
+
+        /** An FCL object over the given triangles of body \a b, in the body's frame and pose. Its leaf bounding
+            volumes are those of the body's own model (each fitted to one triangle), so a cell meets it exactly
+            when it meets one of those triangles of the body's model. */
+        /** Classifies the cell \a box of \a fs at \a depth (the recursion of FreeSpace::subdivide). */
+        void classify(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby);
+
+        std::shared_ptr<fcl::CollisionObjectd> subObject(std::size_t b, const std::vector<int> &triangles)
+        {
+            const auto &full = *bodies[b]->geometry;
+            auto &map = remap[b];
+            if (map.empty())
+                map.assign(static_cast<std::size_t>(full.num_vertices), -1);
+            std::vector<fcl::Vector3d> ps;
+            std::vector<fcl::Triangle> ts;
+            std::vector<int> used;
+            ts.reserve(triangles.size());
+            for (int t : triangles)
+            {
+                const fcl::Triangle &tri = full.tri_indices[t];
+                std::array<std::size_t, 3> idx{};
+                for (int k = 0; k < 3; ++k)
+                {
+                    int &m = map[tri[k]];
+                    if (m < 0)
+                    {
+                        m = static_cast<int>(ps.size());
+                        ps.push_back(full.vertices[tri[k]]);
+                        used.push_back(static_cast<int>(tri[k]));
+                    }
+                    idx[k] = static_cast<std::size_t>(m);
+                }
+                ts.emplace_back(idx[0], idx[1], idx[2]);
+            }
+            for (int v : used)
+                map[static_cast<std::size_t>(v)] = -1;
+            auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+            int rc = model->beginModel(static_cast<int>(ts.size()), static_cast<int>(ps.size()));
+            if (rc == fcl::BVH_OK)
+                rc = model->addSubModel(ps, ts);
+            if (rc == fcl::BVH_OK)
+                rc = model->endModel();
+            if (rc != fcl::BVH_OK)
+                throw std::runtime_error(bodies[b]->name + ": FCL could not build a part of the collision model (BVH "
+                                                           "return code " + std::to_string(rc) + ")");
+            model->computeLocalAABB();
+            const Eigen::Isometry3d &pose = bodies[b]->pose;
+            return std::make_shared<fcl::CollisionObjectd>(model, pose.linear(), pose.translation());
+        }
+    };
     FreeSpace::FreeSpace(const Scene &scene, int maxDepth) : FreeSpace(scene, maxDepth, makeSceneBodies(scene))
     {
     }
@@ -147,11 +238,17 @@ namespace ompl_semantic
         {
             auto obj = std::make_unique<fcl::CollisionObjectd>(cb->geometry, cb->pose.linear(), cb->pose.translation());
             obj->computeAABB();
-            impl_->manager.registerObject(obj.get());
             impl_->objects.push_back(std::move(obj));
             impl_->bodies.push_back(cb);
+            std::vector<Eigen::AlignedBox3d> boxes(static_cast<std::size_t>(cb->geometry->num_tris));
+            for (int t = 0; t < cb->geometry->num_tris; ++t)
+                for (int k = 0; k < 3; ++k)
+                    boxes[static_cast<std::size_t>(t)].extend(cb->pose * cb->geometry->vertices[cb->geometry->tri_indices[t][k]]);
+            impl_->triangleBoxes.push_back(std::move(boxes));
         }
-        impl_->manager.setup();
+        impl_->remap.resize(bodies.size());
+        // Far above FCL's GJK tolerance (1e-6): a triangle farther than this from a cell cannot be found touching it.
+        impl_->margin = 1e-4 * scene.workspace.sizes().maxCoeff() + 1e-6;
         impl_->places = std::make_unique<PlaceGrid>(scene.places, scene.workspace);
         subdivide(scene.workspace, 0);
         impl_->placeCells.resize(scene.places.size());
@@ -180,41 +277,75 @@ namespace ompl_semantic
 
     void FreeSpace::subdivide(const Eigen::AlignedBox3d &box, int depth)
     {
+        std::vector<Impl::Near> all(impl_->bodies.size());
+        for (std::size_t b = 0; b < all.size(); ++b)
+        {
+            all[b].body = b;
+            all[b].narrow = impl_->objects[b].get();
+            all[b].narrowTriangles = static_cast<std::size_t>(impl_->bodies[b]->geometry->num_tris);
+            all[b].triangles.resize(all[b].narrowTriangles);
+            for (std::size_t t = 0; t < all[b].triangles.size(); ++t)
+                all[b].triangles[t] = static_cast<int>(t);
+        }
+        impl_->classify(*this, box, depth, impl_->near(all, box));
+    }
+
+    void FreeSpace::Impl::classify(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby)
+    {
+        // The cell meets a body's surface iff FCL finds its box touching one of the body's triangles (the
+        // cell's box against the body's bounding box first, as a broad phase would). Only the triangles near
+        // the cell are asked, through a model built over those for the cell and its children.
         const Eigen::Vector3d size = box.sizes(), center = box.center();
         auto geom = std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z());
         fcl::CollisionObjectd obj(geom, Eigen::Matrix3d::Identity(), center);
         obj.computeAABB();
-        fcl::DefaultCollisionData<double> data;
-        impl_->manager.collide(&obj, &data, fcl::DefaultCollisionFunction<double>);
+        bool touches = false;
+        for (const auto &n : nearby)
+        {
+            if (n.triangles.empty() || !obj.getAABB().overlap(objects[n.body]->getAABB()))
+                continue;
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            // The body first, as FCL's broad phase calls it: the mesh-box test, not the box-mesh one.
+            fcl::collide(n.narrow, &obj, request, result);
+            if (result.isCollision())
+            {
+                touches = true;
+                break;
+            }
+        }
         Cell::State state = Cell::State::Free;
-        if (data.result.isCollision())
+        if (touches)
             state = Cell::State::Mixed;
         else
-            for (const auto &b : impl_->bodies)
+            for (const auto &n : nearby)  // a body whose solid holds the centre has a box that meets the cell
+            {
+                const auto &b = bodies[n.body];
                 if (b->inside->contains(b->inversePose * center))
                 {
                     state = Cell::State::Occupied;
                     break;
                 }
-        bool split = depth < maxDepth_ && state == Cell::State::Mixed;
+            }
+        bool split = depth < fs.maxDepth_ && state == Cell::State::Mixed;
         int place = -1;
         if (state == Cell::State::Free)
         {
-            place = placeAt(center);
-            if (depth < maxDepth_)
+            place = fs.placeAt(center);
+            if (depth < fs.maxDepth_)
             {
                 // A free cell that straddles a place boundary is refined so that labels follow the regions.
                 for (int k = 0; k < 8 && !split; ++k)
                 {
                     const Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
                     const Eigen::Vector3d q = center + 0.999 * (corner - center);
-                    if (placeAt(q) != place)
+                    if (fs.placeAt(q) != place)
                         split = true;
                 }
                 if (!split)
-                    for (int i : impl_->places->candidatesIn(box))
+                    for (int i : places->candidatesIn(box))
                     {
-                        const Eigen::AlignedBox3d &bounds = impl_->places->bounds(i);
+                        const Eigen::AlignedBox3d &bounds = places->bounds(i);
                         if (bounds.intersects(box) && !bounds.contains(box) && place != i &&
                             bounds.intersection(box).volume() > 0.0)
                         {
@@ -226,6 +357,15 @@ namespace ompl_semantic
         }
         if (split)
         {
+            // A model over the triangles near this cell, for its children, once it has an eighth of those of the
+            // model they would otherwise use (building one costs more than a few tests against a larger one).
+            for (auto &n : nearby)
+                if (n.narrowTriangles > 64 && !n.triangles.empty() && 8 * n.triangles.size() <= n.narrowTriangles)
+                {
+                    n.owned = subObject(n.body, n.triangles);
+                    n.narrow = n.owned.get();
+                    n.narrowTriangles = n.triangles.size();
+                }
             for (int k = 0; k < 8; ++k)
             {
                 Eigen::Vector3d lo = box.min(), hi = center;
@@ -235,7 +375,8 @@ namespace ompl_semantic
                         lo[a] = center[a];
                         hi[a] = box.max()[a];
                     }
-                subdivide(Eigen::AlignedBox3d(lo, hi), depth + 1);
+                const Eigen::AlignedBox3d child(lo, hi);
+                classify(fs, child, depth + 1, near(nearby, child));
             }
             return;
         }
@@ -244,7 +385,7 @@ namespace ompl_semantic
         c.state = state;
         c.depth = depth;
         c.place = place;
-        cells_.push_back(c);
+        fs.cells_.push_back(c);
     }
 
     std::vector<int> FreeSpace::placeCells(int place) const
@@ -339,9 +480,13 @@ namespace ompl_semantic
                 k[a + 1] = static_cast<long>(std::floor((q[a] - wsMin[a]) / wsSize[a] * cells));
             return k;
         };
+        bool anyRegion = false;
+        for (std::size_t i = 1; i < places.size(); ++i)
+            anyRegion = anyRegion || places[i].kind != Place::Kind::Hole;
         std::map<std::array<long, 4>, const Cell *> index;
-        for (const auto &c : cells_)
-            index[keyOf(c.box.center(), c.depth)] = &c;
+        if (anyRegion)  // only region places meet other places through cell faces
+            for (const auto &c : cells_)
+                index[keyOf(c.box.center(), c.depth)] = &c;
         auto leafAt = [&](const Eigen::Vector3d &q) -> const Cell * {
             if (!scene_.workspace.contains(q))
                 return nullptr;
@@ -353,9 +498,6 @@ namespace ompl_semantic
             }
             return nullptr;
         };
-        bool anyRegion = false;
-        for (std::size_t i = 1; i < places.size(); ++i)
-            anyRegion = anyRegion || places[i].kind != Place::Kind::Hole;
         if (anyRegion)
             for (const auto &c : cells_)
             {
@@ -419,29 +561,98 @@ namespace ompl_semantic
     {
         if (startPlace == goalPlace)
             return {-1};
-        using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                            boost::property<boost::edge_weight_t, double>>;
+        // Dijkstra over the border graph plus a start node s and a goal node g, as Boost.Graph's
+        // dijkstra_shortest_paths runs it on that graph (its 4-ary heap, its relaxation, the arcs of each node in
+        // the order they were added: the other borders of each of its places, ascending, then s, then g), so
+        // that the path, ties included, is the one Boost finds. The arcs are not stored: a place with n borders
+        // has n (n - 1) / 2 of them. The search ends when g is settled; no later step changes its predecessors.
         const int n = static_cast<int>(borders_.size());
         const int s = n, g = n + 1;
-        Graph graph(n + 2);
-        for (const auto &e : edges_)
-            boost::add_edge(e.from, e.to, e.distance * placeCost(e.place), graph);
-        for (int b : bordersOf(startPlace))
-            boost::add_edge(s, b, (borders_[b].center - start).norm() * placeCost(startPlace), graph);
-        for (int b : bordersOf(goalPlace))
-            boost::add_edge(b, g, (borders_[b].center - goal).norm() * placeCost(goalPlace), graph);
-        std::vector<int> pred(n + 2);
-        std::vector<double> dist(n + 2);
-        boost::dijkstra_shortest_paths(graph, s,
-                                       boost::predecessor_map(boost::make_iterator_property_map(
-                                                                  pred.begin(), boost::get(boost::vertex_index, graph)))
-                                           .distance_map(boost::make_iterator_property_map(
-                                               dist.begin(), boost::get(boost::vertex_index, graph))));
-        if (pred[g] == g)
+        const auto &placeBorders = impl_->placeBorders;
+        auto bordersAt = [&](int place) -> const std::vector<int> & {
+            static const std::vector<int> none;
+            return place >= 0 && place < static_cast<int>(placeBorders.size()) ? placeBorders[static_cast<std::size_t>(place)]
+                                                                                : none;
+        };
+        std::map<int, double> costs;
+        auto cost = [&](int place) {
+            auto it = costs.find(place);
+            if (it == costs.end())
+                it = costs.emplace(place, placeCost(place)).first;
+            return it->second;
+        };
+        const double inf = std::numeric_limits<double>::max();
+        std::vector<double> dist(static_cast<std::size_t>(n + 2), inf);
+        std::vector<std::size_t> pred(static_cast<std::size_t>(n + 2));
+        for (std::size_t v = 0; v < pred.size(); ++v)
+            pred[v] = v;
+        std::vector<std::size_t> inHeap(static_cast<std::size_t>(n + 2), 0);
+        enum class Colour : unsigned char { White, Gray, Black };
+        std::vector<Colour> colour(static_cast<std::size_t>(n + 2), Colour::White);
+        auto distMap = boost::make_iterator_property_map(dist.begin(), boost::identity_property_map());
+        auto heapMap = boost::make_iterator_property_map(inHeap.begin(), boost::identity_property_map());
+        boost::d_ary_heap_indirect<std::size_t, 4, decltype(heapMap), decltype(distMap), std::less<double>> queue(
+            distMap, heapMap, std::less<double>());
+        auto arc = [&](std::size_t u, std::size_t v, double w) {
+            if (w < 0.0)
+                throw boost::negative_edge();
+            const double through = (dist[u] == inf || w == inf) ? inf : dist[u] + w;
+            if (colour[v] == Colour::White)
+            {
+                if (through < dist[v])
+                {
+                    dist[v] = through;
+                    pred[v] = u;
+                }
+                colour[v] = Colour::Gray;
+                queue.push(v);
+            }
+            else if (colour[v] == Colour::Gray && through < dist[v])
+            {
+                dist[v] = through;
+                pred[v] = u;
+                queue.update(v);
+            }
+        };
+        dist[static_cast<std::size_t>(s)] = 0.0;
+        colour[static_cast<std::size_t>(s)] = Colour::Gray;
+        queue.push(static_cast<std::size_t>(s));
+        while (!queue.empty())
+        {
+            const std::size_t u = queue.top();
+            queue.pop();
+            if (u == static_cast<std::size_t>(g))
+                break;
+            if (u == static_cast<std::size_t>(s))
+            {
+                for (int b : bordersAt(startPlace))
+                    arc(u, static_cast<std::size_t>(b), (borders_[b].center - start).norm() * cost(startPlace));
+            }
+            else
+            {
+                const Border &bu = borders_[u];
+                const int lo = std::min(bu.placeA, bu.placeB), hi = std::max(bu.placeA, bu.placeB);
+                for (int p : {lo, hi})
+                {
+                    if (p == hi && hi == lo)
+                        break;
+                    for (int w : bordersAt(p))
+                        if (w != static_cast<int>(u))
+                            arc(u, static_cast<std::size_t>(w), (bu.center - borders_[w].center).norm() * cost(p));
+                }
+                const auto &sb = bordersAt(startPlace), &gb = bordersAt(goalPlace);
+                if (std::binary_search(sb.begin(), sb.end(), static_cast<int>(u)))
+                    arc(u, static_cast<std::size_t>(s), (bu.center - start).norm() * cost(startPlace));
+                if (std::binary_search(gb.begin(), gb.end(), static_cast<int>(u)))
+                    arc(u, static_cast<std::size_t>(g), (bu.center - goal).norm() * cost(goalPlace));
+            }
+            colour[u] = Colour::Black;
+        }
+        if (pred[static_cast<std::size_t>(g)] == static_cast<std::size_t>(g))
             return {};
         std::vector<int> path;
-        for (int v = pred[g]; v != s; v = pred[v])
-            path.insert(path.begin(), v);
+        for (std::size_t v = pred[static_cast<std::size_t>(g)]; v != static_cast<std::size_t>(s); v = pred[v])
+            path.insert(path.begin(), static_cast<int>(v));
         return path;
     }
 }  // namespace ompl_semantic
