@@ -2,3 +2,4 @@
 ompl_semantic_add_test(test_env_mesh test_mesh.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_env_collision test_collision.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_env_freespace test_freespace.cpp ompl_semantic::ompl_semantic)
+ompl_semantic_add_test(test_env_scaling test_scaling.cpp ompl_semantic::ompl_semantic)
