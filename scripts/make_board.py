@@ -124,14 +124,15 @@ scene: board_%d.yaml
 actions:
   - {id: insert_o3, identity: insert, object: O3, reference: O1, constraints: [shape_aligned]}
 planning: {strategy: GTO, planner: RRT, time: 60, seed: 1}
+# Small: GTO and GO (the funnel; GT without it fails this 1.85 %% clearance within the limit).
 campaign:
-  runs: 5
-  time: 30
+  runs: 3
+  time: 20
   memory: 4096
   seed: 1
   planners:
     - {strategy: GTO, params: {inner_planner: RRT}}
-    - {strategy: GT, params: {inner_planner: RRT}}
+    - {strategy: GO, params: {inner_planner: RRT}}
 """ % (n, n)
 
 
