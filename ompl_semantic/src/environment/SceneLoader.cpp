@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -598,6 +599,10 @@ namespace ompl_semantic
         if (!def.complexity)
             def.complexity = "free";
         scene.places.push_back(def);
+        // Names seen so far, and each block's holes by name: looked up once per body and place, so that a board
+        // of many holes loads in time linear in them.
+        std::set<std::string> bodyNames, placeNames{def.name};
+        std::map<const RigidBody *, std::map<std::string, const HoleInfo *>> holesByName;
 
         const YAML::Node bodies = top.required("bodies");
         if (!bodies.IsSequence() || bodies.size() == 0)
@@ -609,7 +614,7 @@ namespace ompl_semantic
             b.where = r.location();
             YAML::Node nameNode = r.required("name");
             b.name = toName(path, nameNode, "body " + std::to_string(i + 1) + ": 'name'");
-            if (scene.body(b.name))
+            if (!bodyNames.insert(b.name).second)
                 throw InputError(locationOf(path, nameNode), "two bodies are named '" + b.name + "'");
             const std::string what = "body '" + b.name + "'";
             b.className = r.name("class");
@@ -677,7 +682,7 @@ namespace ompl_semantic
             p.where = r.location();
             YAML::Node nameNode = r.required("name");
             p.name = toName(path, nameNode, "place " + std::to_string(i + 1) + ": 'name'");
-            if (scene.place(p.name))
+            if (!placeNames.insert(p.name).second)
                 throw InputError(locationOf(path, nameNode), "two places are named '" + p.name + "'");
             if (r.has("hole") == r.has("region"))
                 r.fail(r.node(), "a place needs exactly one of 'hole' (the inside of a body's hole) or 'region'");
@@ -691,10 +696,15 @@ namespace ompl_semantic
                     h.fail(bn, "no body named '" + p.body + "'");
                 YAML::Node hn = h.required("hole");
                 p.hole = toName(path, hn, "'hole'");
-                const HoleInfo *info = nullptr;
-                for (const auto &hi : b->holes)
-                    if (hi.cut.name == p.hole)
-                        info = &hi;
+                auto byName = holesByName.find(b);
+                if (byName == holesByName.end())
+                {
+                    byName = holesByName.emplace(b, std::map<std::string, const HoleInfo *>()).first;
+                    for (const auto &hi : b->holes)
+                        byName->second[hi.cut.name] = &hi;  // the last of a name, as a scan would find it
+                }
+                const auto found = byName->second.find(p.hole);
+                const HoleInfo *info = found == byName->second.end() ? nullptr : found->second;
                 if (!info)
                 {
                     std::string known;
