@@ -23,8 +23,18 @@ namespace
     /** The environment of the generated board of \a holes holes, built once per process. */
     const Environment &board(int holes)
     {
-        static const std::filesystem::path dir =
-            std::filesystem::path(::testing::TempDir()) / ("ompl_semantic_boards_" + std::to_string(::getpid()));
+        // One scratch directory per process, removed at exit.
+        static const struct Scratch
+        {
+            std::filesystem::path path =
+                std::filesystem::path(::testing::TempDir()) / ("ompl_semantic_boards_" + std::to_string(::getpid()));
+            ~Scratch()
+            {
+                std::error_code ignored;
+                std::filesystem::remove_all(path, ignored);
+            }
+        } scratch;
+        const std::filesystem::path &dir = scratch.path;
         const std::filesystem::path scene = dir / ("board_" + std::to_string(holes) + ".yaml");
         if (!std::filesystem::exists(scene))
         {
