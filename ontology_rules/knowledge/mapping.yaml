@@ -5,7 +5,13 @@ doc: >
   (free / narrow) of places inferred from clearances.
 
   Output vocabulary (all keyed by the primitive action ?a):
-    goal_place(?a, ?p)                         the place the manipulated object must reach
+    goal_place(?a, ?p)                         a place the manipulated object may reach: when several holes
+                                               fit, the goal is their union (the query constructor ranks them)
+    goal_rank(?a, ?p, ?cost)                   the preference among the goal places, smaller first: by default
+                                               topological_cost; a user's goal_preference replaces it
+    topological_cost(?a, ?p, ?cost)            (fact from C++) length of the minimum-cost topological path from
+                                               the object's start to the opening of hole ?p (metres)
+    goal_constraint(?a, ?p, ?rel, ?e, ?v)      the geometric constraints of reaching goal place ?p (as below)
     geometric_constraint(?a, ?rel, ?e, ?v)     ?rel in {against, same_direction}; ?e is the object's
                                                own element (pointing_direction | symmetric_vector),
                                                which the planner rotates; ?v the world vec3 target
@@ -23,6 +29,12 @@ relations:
   - "relative_clearance(object: id, place: id, fraction: number)"
   - "min_relative_clearance(place: id, fraction: number)"
   - "goal_place(action: id, place: id)"
+  - "fitting_hole(action: id, place: id)"
+  - "topological_cost(action: id, place: id, cost: number)"
+  - "goal_preference(action: id, place: id, cost: number)"
+  - "goal_rank(action: id, place: id, cost: number)"
+  - "place_constraint(action: id, place: id, relation: id, element: id, target: vec3)"
+  - "goal_constraint(action: id, place: id, relation: id, element: id, target: vec3)"
   - "geometric_constraint(action: id, relation: id, element: id, target: vec3)"
   - "against(action: id, element: id, target: vec3)"
   - "same_direction(action: id, element: id, target: vec3)"
@@ -45,11 +57,20 @@ rules:
   - id: candidate_hole
     doc: the holes of the reference body of an insert action
     rule: candidate_hole(?a, ?p) :- action_identity(?a, insert), reference_geometry(?a, ?b), has_space_in_container(?b, ?p).
-  - id: goal_place_hole
-    doc: insert into a body - the hole of the same shape into which the object fits
+  - id: fitting_hole
+    doc: a free hole of the reference body, of the object's shape, into which the object fits
     rule: >-
-      goal_place(?a, ?p) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o),
+      fitting_hole(?a, ?p) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o),
       has_shape(?o, ?s), has_shape(?p, ?s), radial_clearance(?o, ?p, ?c), ?c > 0, not hole_taken(?a, ?p).
+  - id: goal_place_hole
+    doc: insert into a body - every fitting hole (their union is the goal), unless a spatial constraint names one
+    rule: goal_place(?a, ?p) :- fitting_hole(?a, ?p), not goal_named(?a).
+  - id: goal_place_named
+    doc: a spatial constraint whose reference is one of the fitting holes narrows the goal to that hole
+    rule: goal_place(?a, ?p) :- fitting_hole(?a, ?p), spatial_constraint(?a, ?r, ?o, ?p).
+  - goal_named(?a) :- fitting_hole(?a, ?p), spatial_constraint(?a, _, _, ?p).
+  - id: rejected_not_named
+    rule: rejected_hole(?a, ?p, not_named) :- fitting_hole(?a, ?p), goal_named(?a), not goal_place(?a, ?p).
   - id: hole_taken
     doc: a hole that already holds another body of the scene is not free
     rule: hole_taken(?a, ?p) :- manipulated_object(?a, ?o), occupies(?b, ?p), ?b != ?o.
@@ -71,6 +92,18 @@ rules:
     rule: tried_holes(?a, ?l) :- ?l = list ?p { candidate_hole(?a, ?p) }.
   - has_candidate_hole(?a) :- candidate_hole(?a, _).
 
+  # ---- preference among several goal places ----
+  # The query constructor tries the goal places in goal_rank order (smallest cost first, then by name; unranked
+  # places last). To prefer other holes, a user's knowledge file derives goal_preference(?a, ?p, ?cost): for an
+  # action with any goal_preference, it replaces the default ranking entirely.
+  - id: goal_rank_default
+    doc: nearest first, by the topological cost from the object's start place
+    rule: goal_rank(?a, ?p, ?c) :- goal_place(?a, ?p), topological_cost(?a, ?p, ?c), not has_goal_preference(?a).
+  - id: goal_rank_preferred
+    doc: a user's preference replaces the default ranking
+    rule: goal_rank(?a, ?p, ?c) :- goal_place(?a, ?p), goal_preference(?a, ?p, ?c).
+  - has_goal_preference(?a) :- goal_preference(?a, _, _).
+
   # ---- the place a spatial constraint refers to ----
   - id: constraint_place_given
     rule: constraint_place(?a, ?o, ?p) :- spatial_constraint(?a, ?r, ?o, ?p), instance_of(?p, Place).
@@ -83,7 +116,7 @@ rules:
   # ---- PointTo(O, B): O's pointing direction against the opening direction of the place / of B ----
   - id: point_to_place
     rule: >-
-      geometric_constraint(?a, against, pointing_direction, ?v) :- spatial_constraint(?a, point_to, ?o, ?b),
+      place_constraint(?a, ?p, against, pointing_direction, ?v) :- spatial_constraint(?a, point_to, ?o, ?b),
       has_pointing_direction(?o, _), constraint_place(?a, ?o, ?p), has_opening_direction(?p, ?v).
   - id: point_to_body
     doc: no place with an opening direction - use the reference body's own opening direction
@@ -96,15 +129,26 @@ rules:
   - id: shape_aligned_against
     doc: the object's pointing direction against the place's opening direction (Vector1 Against Vector2)
     rule: >-
-      geometric_constraint(?a, against, pointing_direction, ?v) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
+      place_constraint(?a, ?p, against, pointing_direction, ?v) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
       constraint_place(?a, ?o, ?p), has_shape(?o, ?s), has_shape(?p, ?s),
       has_pointing_direction(?o, _), has_opening_direction(?p, ?v).
   - id: shape_aligned_same_direction
     doc: the symmetric vectors in the same direction (Vector3 SameDirection Vector4); fixes the rotation about the axis
     rule: >-
-      geometric_constraint(?a, same_direction, symmetric_vector, ?w) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
+      place_constraint(?a, ?p, same_direction, symmetric_vector, ?w) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
       constraint_place(?a, ?o, ?p), has_shape(?o, ?s), has_shape(?p, ?s),
       has_symmetric_vector(?o, _), has_symmetric_vector(?p, ?w).
+  - id: geometric_from_place
+    doc: the constraints relative to a place, for the action
+    rule: geometric_constraint(?a, ?r, ?e, ?v) :- place_constraint(?a, ?p, ?r, ?e, ?v).
+  # ---- the constraints of each goal place: its own, plus those that do not depend on which goal is reached ----
+  - id: goal_constraint_own
+    rule: goal_constraint(?a, ?p, ?r, ?e, ?v) :- goal_place(?a, ?p), place_constraint(?a, ?p, ?r, ?e, ?v).
+  - id: goal_constraint_shared
+    rule: >-
+      goal_constraint(?a, ?p, ?r, ?e, ?v) :- goal_place(?a, ?p), geometric_constraint(?a, ?r, ?e, ?v),
+      not goal_specific_constraint(?a, ?r, ?e, ?v).
+  - goal_specific_constraint(?a, ?r, ?e, ?v) :- place_constraint(?a, ?q, ?r, ?e, ?v), goal_place(?a, ?q).
   # ---- passages: a place the object must pass through constrains it as the goal does ----
   - id: passage_place
     doc: a through hole, other than the goal place, whose section the object's section fits at some roll
@@ -172,7 +216,7 @@ constraints:
     deny: "action_identity(?a, insert), manipulated_object(?a, ?o), reference_geometry(?a, ?b), not has_goal_place(?a), rejected_hole(?a, ?p, ?why)"
   - id: several_goal_places
     severity: warning
-    message: "action {?a}: several goal places fit ({?l}); the query constructor picks one"
+    message: "action {?a}: several goal places fit ({?l}); the goal is their union, tried in goal_rank order (several_goals: refuse in the action refuses instead)"
     deny: "goal_count(?a, ?n), ?n > 1, goal_list(?a, ?l)"
   - id: constraint_without_pointing_direction
     severity: warning
@@ -181,4 +225,5 @@ constraints:
 
 queries:
   - goal_place(?action, ?place)
+  - goal_rank(?action, ?place, ?cost)
   - geometric_constraint(?action, ?relation, ?element, ?target)
