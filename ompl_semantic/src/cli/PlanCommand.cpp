@@ -100,6 +100,7 @@ namespace ompl_semantic::cli
                 throw InputError({"--param"}, "'" + p + "': value rejected by " + strategy);
         }
         planner->setProblemDefinition(query);
+        planner->setTimeLimit(timeLimit);  // the topological strategies share it among several goal places
         planner->setup();
         const auto t0 = std::chrono::steady_clock::now();
         const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
@@ -154,7 +155,7 @@ namespace ompl_semantic::cli
             j["path_length"] = length;
             j["path_states"] = states;
             j["path_file"] = pathFile;
-            j["goal_place"] = query->goalPlace;
+            j["goal_place"] = planner->usedGoalPlace().empty() ? query->goalPlace : planner->usedGoalPlace();
             j["steps"] = planner->stepReports();
             j["properties"] = props;
             std::cout << j.dump(2) << "\n";
@@ -169,6 +170,10 @@ namespace ompl_semantic::cli
                             c.worldVector.x(), c.worldVector.y(), c.worldVector.z());
             for (const auto &s : planner->stepReports())
                 std::printf("  %s\n", s.c_str());
+            if (query->candidates.size() > 1)
+                std::printf("  goal place used: %s (of %zu candidates)\n",
+                            planner->usedGoalPlace().empty() ? "none" : planner->usedGoalPlace().c_str(),
+                            query->candidates.size());
             std::printf("%s in %.3f s: %s samples, %s collision checks", solved ? "solved" : "NOT solved", elapsed,
                         prop("samples INTEGER").c_str(), prop("collision checks INTEGER").c_str());
             if (!pathFile.empty())

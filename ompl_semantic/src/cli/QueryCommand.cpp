@@ -1,6 +1,9 @@
 // ompl-semantic query FILE... --ask 'ATOM' | --why 'FACT' [--json]: evaluates the shipped knowledge with
 // the facts of a scene or experiment file (or plain knowledge files) and answers a query or explains a fact.
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -49,6 +52,7 @@ namespace ompl_semantic::cli
         std::vector<std::unique_ptr<Environment>> envs;
         std::vector<Experiment> experiments;
         std::vector<std::string> knowledgeFiles;
+        std::vector<std::size_t> experimentEnv;  // the environment of each experiment
         for (const auto &f : files)
         {
             YAML::Node root;
@@ -66,6 +70,7 @@ namespace ompl_semantic::cli
             {
                 experiments.push_back(loadExperiment(f));
                 envs.push_back(Environment::load(experiments.back().scenePath));
+                experimentEnv.push_back(envs.size() - 1);
                 for (const auto &k : experiments.back().knowledge)
                     knowledgeFiles.push_back(k);
             }
@@ -80,9 +85,12 @@ namespace ompl_semantic::cli
             kb.loadFile(k);
         for (const auto &e : envs)
             emitSceneFacts(*e, kb);
-        for (const auto &e : experiments)
-            for (const auto &a : e.actions)
+        for (std::size_t i = 0; i < experiments.size(); ++i)
+            for (const auto &a : experiments[i].actions)
+            {
                 emitActionFacts(a, kb);
+                emitTopologicalCosts(*envs[experimentEnv[i]], a, kb);
+            }
         try
         {
             kb.evaluate();
@@ -125,6 +133,38 @@ namespace ompl_semantic::cli
                     list.push_back(ja);
                 }
                 j["answers"][a] = list;
+            }
+            // The order in which the query constructor tries the goal places of each action (goal_rank).
+            if (asks.empty() && whys.empty() && !noShipped)
+            {
+                j["goal_ranking"] = nlohmann::json::object();
+                for (const auto &e : experiments)
+                    for (const auto &a : e.actions)
+                    {
+                        std::map<std::string, double> best;  // a place ranked twice counts with its smallest cost
+                        for (const auto &r : kb.query("goal_rank(" + a.id + ", ?p, ?c)"))
+                        {
+                            auto it = best.emplace(r[0].second.str(), r[1].second.number()).first;
+                            it->second = std::min(it->second, r[1].second.number());
+                        }
+                        std::vector<std::pair<double, std::string>> ranked;
+                        for (const auto &[place, cost] : best)
+                            ranked.push_back({cost, place});
+                        std::sort(ranked.begin(), ranked.end());
+                        nlohmann::json list = nlohmann::json::array();
+                        std::string line;
+                        for (std::size_t k = 0; k < ranked.size(); ++k)
+                        {
+                            list.push_back({{"place", ranked[k].second}, {"cost", ranked[k].first}});
+                            char buf[64];
+                            std::snprintf(buf, sizeof buf, "%.4g", ranked[k].first);
+                            line += (line.empty() ? "" : ", ") + std::to_string(k + 1) + ". " + ranked[k].second +
+                                    " (" + buf + ")";
+                        }
+                        j["goal_ranking"][a.id] = list;
+                        if (!asJson && ranked.size() > 1)
+                            std::cout << "goal ranking of " << a.id << ": " << line << "\n";
+                    }
             }
             j["proofs"] = nlohmann::json::object();
             for (const auto &w : whys)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include <ompl/base/PlannerData.h>
@@ -102,8 +103,12 @@ namespace ompl_semantic
             declareParam<double>("narrow_cost", this, &MultiLevelPlanner::setNarrowCost, &MultiLevelPlanner::getNarrowCost,
                                  "1.:1.:1000.");
         if (options_.topological)
+        {
             declareParam<unsigned>("key_attempts", this, &MultiLevelPlanner::setKeyAttempts,
                                    &MultiLevelPlanner::getKeyAttempts, "0:1:100000");
+            declareParam<double>("candidate_time", this, &MultiLevelPlanner::setCandidateTime,
+                                 &MultiLevelPlanner::getCandidateTime, "0.:0.1:3600.");
+        }
     }
 
     MultiLevelPlanner::~MultiLevelPlanner() = default;
@@ -127,6 +132,7 @@ namespace ompl_semantic
         ob::Planner::clear();
         properties_.clear();
         stepReports_.clear();
+        usedGoalPlace_.clear();
     }
 
     ob::PlannerPtr MultiLevelPlanner::makeInner() const
@@ -163,6 +169,7 @@ namespace ompl_semantic
         checkValidity();
         properties_.clear();
         stepReports_.clear();
+        usedGoalPlace_.clear();
         *samples_ = 0;
         auto checker = std::dynamic_pointer_cast<SceneValidityChecker>(si_->getStateValidityChecker());
         const std::size_t checks0 = checker ? checker->checks() : 0;
@@ -190,6 +197,16 @@ namespace ompl_semantic
 
     samplers::FunnelSpec MultiLevelPlanner::funnelSpec(const PathPlanningQuery &q) const
     {
+        if (!q.candidates.empty())
+            return funnelSpec(q, q.candidates.front());
+        GoalCandidate c;
+        c.region = q.region;
+        c.clearance = q.clearance;
+        return funnelSpec(q, c);
+    }
+
+    samplers::FunnelSpec MultiLevelPlanner::funnelSpec(const PathPlanningQuery &q, const GoalCandidate &goal) const
+    {
         FunnelOptions o;
         o.radius = funnelRadius_;
         o.angleAtRadius = angleAtRadius_;
@@ -200,7 +217,7 @@ namespace ompl_semantic
         o.axisProbability = axisProbability_;
         o.axisSlope = axisSlope_;
         o.uniformProbability = uniformProbability_;
-        return funnelSpecFor(q, *env_, o);
+        return funnelSpecFor(q, goal, *env_, o);
     }
 
     ob::PlannerStatus MultiLevelPlanner::solveDirect(const ob::PlannerTerminationCondition &ptc)
@@ -235,6 +252,24 @@ namespace ompl_semantic
         stepReports_.push_back(status == ob::PlannerStatus::EXACT_SOLUTION
                                    ? "step 1: solved with " + inner_
                                    : "step 1: not solved: " + innerFailure(inner_, status, ptc));
+        // With several goal places the path may end in any of them: say which.
+        auto q = std::dynamic_pointer_cast<PathPlanningQuery>(pdef_);
+        if (q && status == ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef_->getSolutionPath());
+            const int k = path && path->getStateCount() ? q->candidateSatisfiedBy(path->getStates().back()) : -1;
+            properties_["goal candidates INTEGER"] = std::to_string(std::max<std::size_t>(q->candidates.size(), 1));
+            if (k >= 0)
+            {
+                const GoalCandidate &c = q->candidates[k];
+                properties_["goal rank INTEGER"] = std::to_string(k + 1);
+                properties_["goal place index INTEGER"] = std::to_string(c.placeIndex);
+                usedGoalPlace_ = c.place;
+                stepReports_.push_back("the path ends in goal place " + c.place);
+            }
+            else if (q->candidates.empty())
+                usedGoalPlace_ = q->goalPlace;
+        }
         return status;
     }
 
@@ -286,18 +321,85 @@ namespace ompl_semantic
         auto q = std::dynamic_pointer_cast<PathPlanningQuery>(pdef_);
         if (!q)
             throw ompl::Exception(getName(), "the topological strategies need a PathPlanningQuery problem definition");
+        // A query built by hand may carry only the single-place fields: that place is the one candidate.
+        std::vector<GoalCandidate> own;
+        const std::vector<GoalCandidate> *candidates = &q->candidates;
+        if (candidates->empty())
+        {
+            GoalCandidate c;
+            c.place = q->goalPlace;
+            c.placeIndex = q->goalPlaceIndex;
+            c.constraints = q->constraints;
+            c.region = q->region;
+            c.clearance = q->clearance;
+            own.push_back(std::move(c));
+            candidates = &own;
+        }
+        const std::size_t n = candidates->size();
+        properties_["goal candidates INTEGER"] = std::to_string(n);
+        const auto t0 = std::chrono::steady_clock::now();
+        ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            const GoalCandidate &c = (*candidates)[k];
+            const bool last = k + 1 == n;
+            // The candidates in rank order, each with its share of the time: what the candidate_time parameter
+            // gives, else an equal share of what remains of the planner's own time limit, else 1 s; the last one
+            // has whatever remains.
+            double share = 0.0;
+            if (!last)
+                share = candidateTime_ > 0   ? candidateTime_
+                        : timeLimit_ > 0     ? std::max(0.0, timeLimit_ - seconds(t0)) / static_cast<double>(n - k)
+                                             : 1.0;
+            if (n > 1)
+            {
+                char budget[48] = "";
+                if (!last)
+                    std::snprintf(budget, sizeof budget, ", %.3g s", share);
+                stepReports_.push_back("goal place " + c.place + " (rank " + std::to_string(k + 1) + " of " +
+                                       std::to_string(n) + ")" + budget);
+            }
+            const auto kept = properties_;
+            // The goal of the last step: this place's region alone (the union goal accepts any place).
+            ob::GoalPtr goal = c.goal ? ob::GoalPtr(c.goal) : pdef_->getGoal();
+            const ob::PlannerTerminationCondition sub =
+                last ? ptc : ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(share));
+            status = solveTo(sub, *q, c, goal);
+            properties_["goal candidates tried INTEGER"] = std::to_string(k + 1);
+            if (status == ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                properties_["goal rank INTEGER"] = std::to_string(k + 1);
+                properties_["goal place index INTEGER"] = std::to_string(c.placeIndex);
+                usedGoalPlace_ = c.place;
+                return status;
+            }
+            if (ptc || last)
+                break;
+            // The figures of a failed candidate would be mistaken for those of the next one: keep its words only.
+            const std::string tried = properties_["goal candidates tried INTEGER"];
+            properties_ = kept;
+            properties_["goal candidates tried INTEGER"] = tried;
+            stepReports_.push_back("goal place " + c.place + " failed: falling back to " + (*candidates)[k + 1].place);
+        }
+        return status;
+    }
+
+    ob::PlannerStatus MultiLevelPlanner::solveTo(const ob::PlannerTerminationCondition &ptc, const PathPlanningQuery &query,
+                                                 const GoalCandidate &target, const ob::GoalPtr &targetGoal)
+    {
+        const PathPlanningQuery *q = &query;
         const Scene &scene = env_->scene();
         const FreeSpace &fs = env_->freeSpace();
         const ob::StateSpacePtr space = si_->getStateSpace();
         auto counter = samples_;
 
-        const Eigen::Vector3d goalPos = goalPosition(*q);
+        const Eigen::Vector3d goalPos = goalPosition(target.region);
         const std::vector<int> path = fs.topologicalPath(q->start.translation(), q->startPlaceIndex, goalPos,
-                                                         q->goalPlaceIndex, [this](int p) { return placeCost(p); });
+                                                         target.placeIndex, [this](int p) { return placeCost(p); });
         if (path.empty())
         {
             stepReports_.push_back("coarse plan: the topological graph does not connect " +
-                                   scene.places[q->startPlaceIndex].name + " to " + q->goalPlace);
+                                   scene.places[q->startPlaceIndex].name + " to " + target.place);
             return ob::PlannerStatus::INVALID_GOAL;
         }
         std::vector<Step> steps;
@@ -310,18 +412,18 @@ namespace ompl_semantic
             const Border &bd = fs.borders()[b];
             place = bd.placeA == place ? bd.placeB : bd.placeA;
         }
-        steps.push_back({q->goalPlaceIndex, -1});
+        steps.push_back({target.placeIndex, -1});
         properties_["topological steps INTEGER"] = std::to_string(steps.size());
 
         const RigidBody &object = *scene.body(q->object);
-        const Eigen::Vector3d pointing = q->region.leadBody.normalized();
+        const Eigen::Vector3d pointing = target.region.leadBody.normalized();
         const double objectLength = object.extentAlong(pointing) + object.extentAlong(-pointing);
 
         auto result = std::make_shared<og::PathGeometric>(si_, pdef_->getStartState(0));
         ob::ScopedState<> current(space);
         space->copyState(current.get(), pdef_->getStartState(0));
         int keysFound = 0, innerSteps = 0;
-        const double clearance = std::max(q->clearance, 1e-5);
+        const double clearance = std::max(target.clearance, 1e-5);
         // The through hole entered aligned at the last border, until it is crossed.
         struct Entry
         {
@@ -384,16 +486,16 @@ namespace ompl_semantic
                 const PassageSpec *passage = q->passage(next);
                 bool found = false;
                 std::uint64_t tries = 0;
-                const bool aligned = options_.keyConfigurations && bd.opening && (next == q->goalPlaceIndex || passage);
-                if (aligned && next == q->goalPlaceIndex)
-                    found = alignedKey(q->region, clearance, ptc, key.get(), tries);
+                const bool aligned = options_.keyConfigurations && bd.opening && (next == target.placeIndex || passage);
+                if (aligned && next == target.placeIndex)
+                    found = alignedKey(target.region, clearance, ptc, key.get(), tries);
                 else if (aligned)
                 {
                     Entry in;
                     in.passage = passage;
                     in.region.openingCenter = bd.center;
                     in.region.into = bd.placeB == next ? bd.normal : Eigen::Vector3d(-bd.normal);
-                    in.region.leadBody = q->region.leadBody;
+                    in.region.leadBody = target.region.leadBody;
                     in.region.orientation = passage->orientation;
                     // Enter along the direction of travel, whichever opening it is.
                     in.region.orientation.primary.worldTarget = in.region.into;
@@ -417,7 +519,7 @@ namespace ompl_semantic
                 goal->as<ob::GoalState>()->setThreshold(1e-9);
             }
             else
-                goal = pdef_->getGoal();
+                goal = targetGoal;
 
             // Sampling restricted to the place crossed.
             samplers::RegionSpec region;
@@ -425,13 +527,13 @@ namespace ompl_semantic
             const bool goalStep = st.border < 0;
             // For the goal place, the cells bound the object's leading point; shift them to bound its origin.
             const Eigen::Vector3d shift =
-                goalStep ? Eigen::Vector3d(-(q->region.into * q->region.leadBody.norm())) : Eigen::Vector3d::Zero();
+                goalStep ? Eigen::Vector3d(-(target.region.into * target.region.leadBody.norm())) : Eigen::Vector3d::Zero();
             for (int c : fs.placeCells(st.place))
                 sp.cells.push_back({fs.cells()[c].box.min() + shift, fs.cells()[c].box.max() + shift});
             region.places.push_back(sp);
             region.fallbackProbability = goalStep ? 0.02 : 0.05;
             if (options_.funnel)
-                region.orientation = funnelSpec(*q);  // the region sampler uses its orientation part only
+                region.orientation = funnelSpec(*q, target);  // the region sampler uses its orientation part only
             const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
             ob::StateSamplerAllocator alloc;
             if (sp.cells.empty())
@@ -463,8 +565,8 @@ namespace ompl_semantic
                 bool direct = false;
                 for (double f : {0.9, 0.7, 0.5})
                 {
-                    const double depth = q->region.minDepth + f * (q->region.maxDepth - q->region.minDepth);
-                    poseToState(q->region.pose(depth, Eigen::Quaterniond(from.linear())), end.get());
+                    const double depth = target.region.minDepth + f * (target.region.maxDepth - target.region.minDepth);
+                    poseToState(target.region.pose(depth, Eigen::Quaterniond(from.linear())), end.get());
                     if (goal->isSatisfied(end.get()) && si_->isValid(end.get()) && si_->checkMotion(current.get(), end.get()))
                     {
                         direct = true;
@@ -477,7 +579,7 @@ namespace ompl_semantic
                 {
                     result->append(end.get());
                     properties_[label + " time REAL"] = std::to_string(seconds(t));
-                    stepReports_.push_back(label + ": straight insertion into " + q->goalPlace + " from the key configuration");
+                    stepReports_.push_back(label + ": straight insertion into " + target.place + " from the key configuration");
                     continue;
                 }
             }
@@ -491,7 +593,7 @@ namespace ompl_semantic
             ++innerSteps;
             properties_["inner planner steps INTEGER"] = std::to_string(innerSteps);
             const ob::PlannerStatus status = inner->solve(ptc);
-            const std::string where = st.border >= 0 ? "border " + fs.borders()[st.border].name : "the goal region in " + q->goalPlace;
+            const std::string where = st.border >= 0 ? "border " + fs.borders()[st.border].name : "the goal region in " + target.place;
             if (status != ob::PlannerStatus::EXACT_SOLUTION)
                 return fail("crossing " + scene.places[st.place].name + " to " + where + ": " +
                                 innerFailure(inner_, status, ptc),

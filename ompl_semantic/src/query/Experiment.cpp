@@ -98,6 +98,7 @@ namespace ompl_semantic
                     a.constraints.push_back(c);
                 }
             }
+            a.severalGoals = r.oneOf("several_goals", {"union", "refuse"}, "union");
             r.finish();
             e.actions.push_back(a);
         }

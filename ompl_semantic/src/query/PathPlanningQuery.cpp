@@ -1,6 +1,8 @@
 #include "ompl_semantic/query/PathPlanningQuery.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -66,5 +68,50 @@ namespace ompl_semantic
                 return true;
         }
         return false;
+    }
+
+    UnionGoal::UnionGoal(const ompl::base::SpaceInformationPtr &si, std::vector<std::shared_ptr<InsertionGoal>> members,
+                         std::uint_fast32_t seed)
+      : ompl::base::GoalSampleableRegion(si), members_(std::move(members))
+    {
+        rng_.setLocalSeed(seed);
+        setThreshold(1.0);
+    }
+
+    double UnionGoal::distanceGoal(const ompl::base::State *st) const
+    {
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto &m : members_)
+            d = std::min(d, m->distanceGoal(st));
+        return d;
+    }
+
+    void UnionGoal::sampleGoal(ompl::base::State *st) const
+    {
+        members_[rng_.uniformInt(0, static_cast<int>(members_.size()) - 1)]->sampleGoal(st);
+    }
+
+    unsigned int UnionGoal::maxSampleCount() const
+    {
+        unsigned int n = 0;
+        for (const auto &m : members_)
+            n += m->maxSampleCount();
+        return n;
+    }
+
+    int UnionGoal::memberSatisfiedBy(const ompl::base::State *st) const
+    {
+        for (std::size_t i = 0; i < members_.size(); ++i)
+            if (members_[i]->isSatisfied(st))
+                return static_cast<int>(i);
+        return -1;
+    }
+
+    int PathPlanningQuery::candidateSatisfiedBy(const ompl::base::State *st) const
+    {
+        for (std::size_t i = 0; i < candidates.size(); ++i)
+            if (candidates[i].goal && candidates[i].goal->isSatisfied(st))
+                return static_cast<int>(i);
+        return -1;
     }
 }  // namespace ompl_semantic

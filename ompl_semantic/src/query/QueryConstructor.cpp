@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include <ompl/base/spaces/SE3StateSpace.h>
 
@@ -139,6 +140,42 @@ namespace ompl_semantic
             kb.addFact("spatial_constraint", {sym(a.id), sym(c.relation), sym(c.subject), sym(c.target)}, c.where.str());
     }
 
+    void emitTopologicalCosts(const Environment &env, const ActionSpec &a, dl::KnowledgeBase &kb)
+    {
+        const Scene &scene = env.scene();
+        const RigidBody *body = scene.body(a.object);
+        if (!body)
+            return;  // the query constructor reports it, at the action
+        const FreeSpace &fs = env.freeSpace();
+        const Eigen::Vector3d start = body->pose.translation();
+        const int startPlace = fs.placeAt(start);
+        if (startPlace < 0)
+            return;
+        for (std::size_t i = 0; i < scene.places.size(); ++i)
+        {
+            const Place &pl = scene.places[i];
+            if (pl.kind != Place::Kind::Hole || (pl.body != a.reference && pl.name != a.reference))
+                continue;
+            const Eigen::Vector3d opening = pl.openingCenter();
+            const std::vector<int> path = fs.topologicalPath(start, startPlace, opening, static_cast<int>(i),
+                                                             [](int) { return 1.0; });
+            if (path.empty())
+                continue;
+            double length = 0.0;
+            Eigen::Vector3d at = start;
+            for (int b : path)
+                if (b >= 0)
+                {
+                    length += (fs.borders()[b].center - at).norm();
+                    at = fs.borders()[b].center;
+                }
+            length += (opening - at).norm();
+            kb.addFact("topological_cost", {sym(a.id), sym(pl.name), dl::Value::number(length)},
+                       "topological graph of scene " + scene.file + ": " + std::to_string(path.size()) +
+                           " border(s) from " + a.object + "'s start");
+        }
+    }
+
     dl::KnowledgeBase buildKnowledge(const Environment &env, const std::vector<ActionSpec> &actions,
                                      const std::vector<std::string> &extraFiles)
     {
@@ -148,7 +185,10 @@ namespace ompl_semantic
             kb.loadFile(f);
         emitSceneFacts(env, kb);
         for (const auto &a : actions)
+        {
             emitActionFacts(a, kb);
+            emitTopologicalCosts(env, a, kb);
+        }
         kb.evaluate();
         std::string errors;
         FileLocation first;
@@ -220,29 +260,45 @@ namespace ompl_semantic
                                                (tried.empty() ? std::string(" (the reference has no holes)")
                                                               : " (tried " + tried + ")"));
         }
-        if (places.size() > 1)
+        if (places.size() > 1 && action.severalGoals == "refuse")
         {
             std::string list;
             for (const auto &a : places)
                 list += (list.empty() ? "" : ", ") + a[0].second.str();
             throw InputError(action.where, "action '" + action.id + "': the rules give several goal places (" + list +
-                                               "); add a spatial constraint that selects one");
+                                               "); add a spatial constraint that selects one (several_goals: refuse)");
         }
-        q->goalPlace = places[0][0].second.str();
-        const Place *goal = scene.place(q->goalPlace);
-        if (!goal || goal->kind != Place::Kind::Hole)
-            throw InputError(action.where, "action '" + action.id + "': goal place '" + q->goalPlace +
-                                               "' is not the inside of a hole; only insertions are supported");
-        for (std::size_t i = 0; i < scene.places.size(); ++i)
-            if (scene.places[i].name == q->goalPlace)
-                q->goalPlaceIndex = static_cast<int>(i);
-        try
+
+        // Rank order: goal_rank's cost, smallest first; ties and places the rules did not rank by name (unranked last).
+        struct Ranked
         {
-            q->goalPlaceProof = kb_.why("goal_place(" + action.id + ", " + q->goalPlace + ")");
-        }
-        catch (const std::exception &)
+            std::string place;
+            double cost;
+        };
+        std::vector<Ranked> ranked;
+        for (const auto &a : places)
         {
+            const std::string name = a[0].second.str();
+            double cost = std::numeric_limits<double>::quiet_NaN();
+            try
+            {
+                for (const auto &r : kb_.query("goal_rank(" + action.id + ", " + name + ", ?c)"))
+                    if (std::isnan(cost) || r[0].second.number() < cost)
+                        cost = r[0].second.number();
+            }
+            catch (const std::exception &)
+            {
+                // a knowledge base without goal_rank: every place unranked
+            }
+            ranked.push_back({name, cost});
         }
+        std::sort(ranked.begin(), ranked.end(), [](const Ranked &x, const Ranked &y) {
+            if (std::isnan(x.cost) != std::isnan(y.cost))
+                return !std::isnan(x.cost);
+            if (!std::isnan(x.cost) && x.cost != y.cost)
+                return x.cost < y.cost;
+            return x.place < y.place;
+        });
 
         auto bodyVector = [&](const std::string &element) -> std::optional<Eigen::Vector3d> {
             if (element == "pointing_direction")
@@ -268,24 +324,7 @@ namespace ompl_semantic
             c.worldVector = c.relation == "against" ? Eigen::Vector3d(-c.targetVector) : c.targetVector;
             return c;
         };
-        for (const char *rel : {"against", "same_direction"})
-            for (const auto &a : kb_.query(std::string(rel) + "(" + action.id + ", ?e, ?v)"))
-                q->constraints.push_back(constraintOf(rel, a[0].second, a[1].second));
-
-        // Goal region: on the hole's axis, aligned as the constraints say.
-        const Clearance *clear = env_.clearance(action.object, q->goalPlace);
-        q->clearance = clear ? clear->section : 0.0;
-        InsertionRegion &r = q->region;
-        r.openingCenter = goal->openingCenter();
-        r.into = -goal->openingDirection();
         const Eigen::Vector3d p = body->elements.pointingDirection.value_or(-Eigen::Vector3d::UnitZ()).normalized();
-        r.leadBody = p * body->extentAlong(p);
-        const double holeDepth = goal->zMax - goal->zMin;
-        const double bodyLength = std::max(body->length, 1e-3);
-        r.maxDepth = std::min(holeDepth, bodyLength) * 0.9;
-        r.minDepth = std::min(holeDepth, bodyLength) * 0.5;
-        r.tolerance = std::max(q->clearance, 1e-4);
-        r.angleTolerance = std::max(q->clearance / std::max(body->mesh.radius(), 1e-3), 1e-3);
 
         // The orientation of entering a hole along its axis (into), as the constraints say.
         const int order = body->section ? body->section->symmetryOrder() : 1;
@@ -319,13 +358,62 @@ namespace ompl_semantic
             }
             return o;
         };
-        r.orientation = orientationOf(q->constraints, r.into, clear);
+
+        // Everything about one goal place: its constraints (its own and the action's shared ones), the region on
+        // its axis, the clearance, the proof.
+        auto candidateFor = [&](const Ranked &rk) {
+            GoalCandidate c;
+            c.place = rk.place;
+            c.rankCost = rk.cost;
+            const Place *goal = scene.place(c.place);
+            if (!goal || goal->kind != Place::Kind::Hole)
+                throw InputError(action.where, "action '" + action.id + "': goal place '" + c.place +
+                                                   "' is not the inside of a hole; only insertions are supported");
+            for (std::size_t i = 0; i < scene.places.size(); ++i)
+                if (scene.places[i].name == c.place)
+                    c.placeIndex = static_cast<int>(i);
+            try
+            {
+                c.proof = kb_.why("goal_place(" + action.id + ", " + c.place + ")");
+            }
+            catch (const std::exception &)
+            {
+            }
+            for (const char *rel : {"against", "same_direction"})
+                for (const auto &a : kb_.query("goal_constraint(" + action.id + ", " + c.place + ", " + rel + ", ?e, ?v)"))
+                    c.constraints.push_back(constraintOf(rel, a[0].second, a[1].second));
+
+            // Goal region: on the hole's axis, aligned as the constraints say.
+            const Clearance *clear = env_.clearance(action.object, c.place);
+            c.clearance = clear ? clear->section : 0.0;
+            InsertionRegion &r = c.region;
+            r.openingCenter = goal->openingCenter();
+            r.into = -goal->openingDirection();
+            r.leadBody = p * body->extentAlong(p);
+            const double holeDepth = goal->zMax - goal->zMin;
+            const double bodyLength = std::max(body->length, 1e-3);
+            r.maxDepth = std::min(holeDepth, bodyLength) * 0.9;
+            r.minDepth = std::min(holeDepth, bodyLength) * 0.5;
+            r.tolerance = std::max(c.clearance, 1e-4);
+            r.angleTolerance = std::max(c.clearance / std::max(body->mesh.radius(), 1e-3), 1e-3);
+            r.orientation = orientationOf(c.constraints, r.into, clear);
+            return c;
+        };
+        std::vector<GoalCandidate> candidates;
+        for (const auto &rk : ranked)
+            candidates.push_back(candidateFor(rk));
+        auto isCandidate = [&](int placeIndex) {
+            for (const auto &c : candidates)
+                if (c.placeIndex == placeIndex)
+                    return true;
+            return false;
+        };
 
         // Through holes on the way: where the rules say the object must pass aligned (passage_constraint).
         for (std::size_t i = 0; i < scene.places.size(); ++i)
         {
             const Place &pl = scene.places[i];
-            if (pl.kind != Place::Kind::Hole || !pl.throughHole || static_cast<int>(i) == q->goalPlaceIndex)
+            if (pl.kind != Place::Kind::Hole || !pl.throughHole || isCandidate(static_cast<int>(i)))
                 continue;
             const auto rows = kb_.query("passage_constraint(" + action.id + ", " + pl.name + ", ?r, ?e, ?v)");
             if (rows.empty())
@@ -369,18 +457,55 @@ namespace ompl_semantic
         }
         q->addStartState(start);
         space->freeState(start);
-        auto goalRegion = std::make_shared<InsertionGoal>(si, r, seed);
+        // Each goal place's region must hold a collision-free configuration; with several, a place without one is
+        // left out (and said so), not the whole query.
         ompl::base::State *probe = space->allocState();
-        const bool anyValid = goalRegion->sampleValid(probe, 2000);
+        std::string firstFailure;
+        for (std::size_t i = 0; i < candidates.size(); ++i)
+        {
+            GoalCandidate &c = candidates[i];
+            c.goal = std::make_shared<InsertionGoal>(si, c.region, static_cast<std::uint_fast32_t>(seed + i));
+            if (c.goal->sampleValid(probe, 2000))
+            {
+                q->candidates.push_back(std::move(c));
+                continue;
+            }
+            const std::string why = "no collision-free goal configuration of " + action.object + " in " + c.place +
+                                    " (2000 aligned samples tried)";
+            if (firstFailure.empty())
+                firstFailure = why;
+            q->droppedCandidates.push_back(c.place + ": " + why);
+        }
         space->freeState(probe);
-        if (!anyValid)
-            throw InputError(action.where, "action '" + action.id + "': no collision-free goal configuration of " +
-                                               action.object + " in " + q->goalPlace + " (2000 aligned samples tried)");
-        q->setGoal(goalRegion);
+        if (q->candidates.empty())
+        {
+            std::string more;
+            for (std::size_t i = 1; i < q->droppedCandidates.size(); ++i)
+                more += "; " + q->droppedCandidates[i];
+            throw InputError(action.where, "action '" + action.id + "': " + firstFailure + more);
+        }
         q->startPlaceIndex = env_.freeSpace().placeAt(q->start.translation());
-        q->topologicalPath = env_.freeSpace().topologicalPath(q->start.translation(), q->startPlaceIndex,
-                                                              r.openingCenter + r.into * r.maxDepth, q->goalPlaceIndex,
-                                                              [](int) { return 1.0; });
+        for (auto &c : q->candidates)
+            c.topologicalPath = env_.freeSpace().topologicalPath(q->start.translation(), q->startPlaceIndex,
+                                                                 c.region.openingCenter + c.region.into * c.region.maxDepth,
+                                                                 c.placeIndex, [](int) { return 1.0; });
+        const GoalCandidate &first = q->candidates.front();
+        q->goalPlace = first.place;
+        q->goalPlaceIndex = first.placeIndex;
+        q->constraints = first.constraints;
+        q->region = first.region;
+        q->clearance = first.clearance;
+        q->goalPlaceProof = first.proof;
+        q->topologicalPath = first.topologicalPath;
+        if (q->candidates.size() == 1)
+            q->setGoal(first.goal);
+        else
+        {
+            std::vector<std::shared_ptr<InsertionGoal>> members;
+            for (const auto &c : q->candidates)
+                members.push_back(c.goal);
+            q->setGoal(std::make_shared<UnionGoal>(si, std::move(members), static_cast<std::uint_fast32_t>(seed ^ 0x5bd1e995u)));
+        }
         return q;
     }
 }  // namespace ompl_semantic

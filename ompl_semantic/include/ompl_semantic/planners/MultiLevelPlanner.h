@@ -44,6 +44,8 @@ namespace ompl_semantic
         const StrategyOptions &options() const { return options_; }
         /** \brief What the last solve() recorded (the planner-data properties). */
         const std::map<std::string, std::string> &runProperties() const { return properties_; }
+        /** \brief The goal place the last solved path ends in (one of the query's candidates), empty if unsolved. */
+        const std::string &usedGoalPlace() const { return usedGoalPlace_; }
         /** \brief Human-readable outcome of each step of the last solve(). */
         const std::vector<std::string> &stepReports() const { return stepReports_; }
 
@@ -77,6 +79,10 @@ namespace ompl_semantic
         double getNarrowCost() const { return narrowCost_; }
         void setKeyAttempts(unsigned n) { keyAttempts_ = n; }
         unsigned getKeyAttempts() const { return keyAttempts_; }
+        /** \brief Seconds the topological strategies give each goal place but the last before falling back to the next
+            in rank order; 0: an equal share of what remains of setTimeLimit(), or 1 s without one. */
+        void setCandidateTime(double s) { candidateTime_ = s; }
+        double getCandidateTime() const { return candidateTime_; }
 
     private:
         double timeLimit_ = 0.0;
@@ -86,7 +92,11 @@ namespace ompl_semantic
             int border = -1;  ///< the border reached; -1 for the last step (goal region)
         };
         ompl::base::PlannerStatus solveDirect(const ompl::base::PlannerTerminationCondition &ptc);
+        /** Tries the query's goal places in rank order, each with its share of the time (solveTo). */
         ompl::base::PlannerStatus solveSteps(const ompl::base::PlannerTerminationCondition &ptc);
+        /** The coarse plan to \a target and one inner query per step; \a targetGoal is the goal of the last step. */
+        ompl::base::PlannerStatus solveTo(const ompl::base::PlannerTerminationCondition &ptc, const PathPlanningQuery &q,
+                                          const GoalCandidate &target, const ompl::base::GoalPtr &targetGoal);
         ompl::base::PlannerPtr makeInner() const;
         /** A collision-free configuration aligned with \a entry's orientation, its leading point just outside the
             opening (a margin from the clearance); tries while the condition allows (key_attempts, 0 = no bound). */
@@ -98,6 +108,7 @@ namespace ompl_semantic
                        std::uint64_t &tries);
         /** The funnel (orientation schedule and approach-axis bias) towards the query's goal region. */
         samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q) const;
+        samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q, const GoalCandidate &goal) const;
         double placeCost(int place) const;
 
         std::shared_ptr<const Environment> env_;
@@ -114,6 +125,8 @@ namespace ompl_semantic
         double narrowCost_ = 10.0;
         std::string profile_ = "exponential";
         unsigned keyAttempts_ = 0;  ///< 0: no bound, the time limit decides
+        double candidateTime_ = 0.0;
+        std::string usedGoalPlace_;
         ompl::RNG rng_;
         std::map<std::string, std::string> properties_;
         std::vector<std::string> stepReports_;

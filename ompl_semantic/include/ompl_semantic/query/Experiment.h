@@ -27,6 +27,9 @@ namespace ompl_semantic
         std::string object;     ///< the manipulated rigid body
         std::string reference;  ///< a body or a place
         std::vector<SpatialConstraintSpec> constraints;
+        /** \brief When the rules give several goal places: "union" (the goal is all of them, tried in rank order)
+            or "refuse" (an error asking for a constraint that selects one). Action key several_goals. */
+        std::string severalGoals = "union";
         FileLocation where;
     };
 

@@ -66,6 +66,44 @@ namespace ompl_semantic
         mutable ompl::RNG rng_;
     };
 
+    /** \brief The union of several insertion goals (the rules gave several goal places): satisfied where any member
+        is, distanceGoal() = the smallest member distance (members share the normalisation: <= 1 inside the
+        tolerances). sampleGoal() picks a member with equal probability, whatever its rank: the rank is for the
+        topological strategies, which try the members in order; a sampling planner's goal tree should grow in every
+        hole. Not thread-safe (one RNG). */
+    class UnionGoal : public ompl::base::GoalSampleableRegion
+    {
+    public:
+        UnionGoal(const ompl::base::SpaceInformationPtr &si, std::vector<std::shared_ptr<InsertionGoal>> members,
+                  std::uint_fast32_t seed);
+        double distanceGoal(const ompl::base::State *st) const override;
+        void sampleGoal(ompl::base::State *st) const override;
+        unsigned int maxSampleCount() const override;
+        bool couldSample() const override { return !members_.empty(); }
+        const std::vector<std::shared_ptr<InsertionGoal>> &members() const { return members_; }
+        /** \brief Index of the first member that \a st satisfies, -1 if none. */
+        int memberSatisfiedBy(const ompl::base::State *st) const;
+
+    private:
+        std::vector<std::shared_ptr<InsertionGoal>> members_;
+        mutable ompl::RNG rng_;
+    };
+
+    /** \brief One goal place of the query with everything needed to plan into it alone. */
+    struct GoalCandidate
+    {
+        std::string place;
+        int placeIndex = -1;
+        /** \brief goal_rank's cost (smaller first); NaN when the rules gave this place no rank. */
+        double rankCost = 0.0;
+        std::vector<GeometricConstraint> constraints;
+        InsertionRegion region;
+        double clearance = 0.0;               ///< of the object in this place
+        std::vector<int> topologicalPath;     ///< border indices from the start, unit place costs
+        std::string proof;                    ///< the Datalog explanation of goal_place(action, place)
+        std::shared_ptr<InsertionGoal> goal;  ///< this place's goal region alone
+    };
+
     /** \brief A through hole the object must cross aligned when its topological path goes through the hole (the
         rules' passage_constraint), in world coordinates. The planner enters it through the opening on the side it
         comes from: the pointing direction then points along the direction of travel. */
@@ -92,6 +130,14 @@ namespace ompl_semantic
 
         ActionSpec action;
         std::string object;
+        /** \brief Every goal place, in rank order (goal_rank; ties and unranked places by name). With one, the goal
+            is its InsertionGoal; with several, a UnionGoal over all of them. The single-place fields below
+            (goalPlace ... clearance, topologicalPath, goalPlaceProof) are those of candidates.front(). */
+        std::vector<GoalCandidate> candidates;
+        /** \brief Goal places of the rules left out, with why (e.g. no collision-free goal configuration). */
+        std::vector<std::string> droppedCandidates;
+        /** \brief The candidate whose goal region \a st lies in (the first in rank order), -1 if none. */
+        int candidateSatisfiedBy(const ompl::base::State *st) const;
         std::string goalPlace;
         int goalPlaceIndex = -1;
         int startPlaceIndex = 0;

@@ -19,6 +19,11 @@ namespace ompl_semantic
     void emitSceneFacts(const Environment &env, datalog::KnowledgeBase &kb);
     /** \brief Adds the facts of a primitive action specification. */
     void emitActionFacts(const ActionSpec &action, datalog::KnowledgeBase &kb);
+    /** \brief Adds topological_cost(action, hole, metres) for every hole of the action's reference (or the reference
+        place itself): the length of the minimum-cost path of the topological graph (unit place costs) from the
+        object's start pose through the borders' centres to the hole's opening centre. Holes the graph does not
+        connect get no fact. Computed here, not in the rules: the Datalog engine knows nothing of the graph. */
+    void emitTopologicalCosts(const Environment &env, const ActionSpec &action, datalog::KnowledgeBase &kb);
 
     /** \brief Loads the shipped knowledge plus \a extraFiles, the scene's and the actions' facts, and
         evaluates. \throws InputError carrying every error diagnostic (file:line:col). */

@@ -24,12 +24,17 @@ namespace ompl_semantic
 
     /** \brief The object's origin in the middle of the query's goal region, at the first target orientation. */
     Eigen::Vector3d goalPosition(const PathPlanningQuery &query);
+    /** \brief The same for one goal region (one candidate of a query with several goal places). */
+    Eigen::Vector3d goalPosition(const InsertionRegion &region);
 
     /** \brief The orientation funnel and approach-axis bias toward the query's goal region (paper 3.5): centred
         on goalPosition(), constrained axes and symmetry from the query's goal orientation, approach along the
         hole's axis. \a env supplies the object's radius. \throws std::invalid_argument if the query's object is
         not a body of \a env. */
     samplers::FunnelSpec funnelSpecFor(const PathPlanningQuery &query, const Environment &env,
+                                       const FunnelOptions &options = {});
+    /** \brief The funnel toward one goal candidate of \a query (its region and clearance) instead of the first. */
+    samplers::FunnelSpec funnelSpecFor(const PathPlanningQuery &query, const GoalCandidate &goal, const Environment &env,
                                        const FunnelOptions &options = {});
 
     /** \brief One call for a stock OMPL program: an allocator for StateSpace::setStateSamplerAllocator that
