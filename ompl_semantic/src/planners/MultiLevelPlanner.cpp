@@ -106,9 +106,10 @@ namespace ompl_semantic
         {
             declareParam<unsigned>("key_attempts", this, &MultiLevelPlanner::setKeyAttempts,
                                    &MultiLevelPlanner::getKeyAttempts, "0:1:100000");
+        }
+        if (options_.topological || options_.funnel)  // the strategies that try several goal places in turn
             declareParam<double>("candidate_time", this, &MultiLevelPlanner::setCandidateTime,
                                  &MultiLevelPlanner::getCandidateTime, "0.:0.1:3600.");
-        }
     }
 
     MultiLevelPlanner::~MultiLevelPlanner() = default;
@@ -222,38 +223,29 @@ namespace ompl_semantic
 
     ob::PlannerStatus MultiLevelPlanner::solveDirect(const ob::PlannerTerminationCondition &ptc)
     {
-        const ob::StateSpacePtr space = si_->getStateSpace();
-        auto counter = samples_;
-        if (options_.funnel)
+        auto q = std::dynamic_pointer_cast<PathPlanningQuery>(pdef_);
+        if (options_.funnel && !q)
+            throw ompl::Exception(getName(), "GO needs a PathPlanningQuery problem definition");
+        if (options_.funnel && q->candidates.size() > 1)
         {
-            auto q = std::dynamic_pointer_cast<PathPlanningQuery>(pdef_);
-            if (!q)
-                throw ompl::Exception(getName(), "GO needs a PathPlanningQuery problem definition");
-            const samplers::FunnelSpec spec = funnelSpec(*q);
-            const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
-            auto funnel = samplers::OrientationFunnelSampler::allocator(spec, seed);
-            space->setStateSamplerAllocator([funnel, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
-                return std::make_shared<CountingSampler>(s, funnel(s), counter);
+            // The funnel leads to one hole: with several, GO tries them in rank order as the topological
+            // strategies do, each a problem of its own whose goal is that hole alone.
+            return tryCandidates(ptc, *q, [this, q](const ob::PlannerTerminationCondition &sub, const GoalCandidate &c,
+                                                    const ob::GoalPtr &goal) {
+                auto one = std::make_shared<ob::ProblemDefinition>(si_);
+                one->addStartState(pdef_->getStartState(0));
+                one->setGoal(goal);
+                const ob::PlannerStatus status = solveDirectTo(sub, one, funnelSpec(*q, c));
+                if (status == ob::PlannerStatus::EXACT_SOLUTION)
+                    pdef_->addSolutionPath(one->getSolutionPath(), false, 0.0, getName());
+                return status;
             });
         }
-        else
-            space->setStateSamplerAllocator([counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
-                return std::make_shared<CountingSampler>(s, s->allocDefaultStateSampler(), counter);
-            });
-        ob::PlannerPtr inner = makeInner();
-        prepareForOmpl152(*inner, pdef_);
-        inner->setProblemDefinition(pdef_);
-        inner->setup();
-        const auto t = std::chrono::steady_clock::now();
-        ob::PlannerStatus status = inner->solve(ptc);
-        properties_["topological steps INTEGER"] = "1";
-        properties_["step 1 time REAL"] = std::to_string(seconds(t));
-        properties_["inner planner steps INTEGER"] = "1";
-        stepReports_.push_back(status == ob::PlannerStatus::EXACT_SOLUTION
-                                   ? "step 1: solved with " + inner_
-                                   : "step 1: not solved: " + innerFailure(inner_, status, ptc));
-        // With several goal places the path may end in any of them: say which.
-        auto q = std::dynamic_pointer_cast<PathPlanningQuery>(pdef_);
+        std::optional<samplers::FunnelSpec> spec;
+        if (options_.funnel)
+            spec = funnelSpec(*q);
+        const ob::PlannerStatus status = solveDirectTo(ptc, pdef_, spec);
+        // G (and any planner) on several goal places: the path may end in any of them; say which.
         if (q && status == ob::PlannerStatus::EXACT_SOLUTION)
         {
             auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef_->getSolutionPath());
@@ -265,11 +257,45 @@ namespace ompl_semantic
                 properties_["goal rank INTEGER"] = std::to_string(k + 1);
                 properties_["goal place index INTEGER"] = std::to_string(c.placeIndex);
                 usedGoalPlace_ = c.place;
-                stepReports_.push_back("the path ends in goal place " + c.place);
+                if (q->candidates.size() > 1)
+                    stepReports_.push_back("the path ends in goal place " + c.place);
             }
             else if (q->candidates.empty())
                 usedGoalPlace_ = q->goalPlace;
         }
+        return status;
+    }
+
+    ob::PlannerStatus MultiLevelPlanner::solveDirectTo(const ob::PlannerTerminationCondition &ptc,
+                                                       const ob::ProblemDefinitionPtr &problem,
+                                                       const std::optional<samplers::FunnelSpec> &spec)
+    {
+        const ob::StateSpacePtr space = si_->getStateSpace();
+        auto counter = samples_;
+        if (spec)
+        {
+            const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
+            auto funnel = samplers::OrientationFunnelSampler::allocator(*spec, seed);
+            space->setStateSamplerAllocator([funnel, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+                return std::make_shared<CountingSampler>(s, funnel(s), counter);
+            });
+        }
+        else
+            space->setStateSamplerAllocator([counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+                return std::make_shared<CountingSampler>(s, s->allocDefaultStateSampler(), counter);
+            });
+        ob::PlannerPtr inner = makeInner();
+        prepareForOmpl152(*inner, problem);
+        inner->setProblemDefinition(problem);
+        inner->setup();
+        const auto t = std::chrono::steady_clock::now();
+        ob::PlannerStatus status = inner->solve(ptc);
+        properties_["topological steps INTEGER"] = "1";
+        properties_["step 1 time REAL"] = std::to_string(seconds(t));
+        properties_["inner planner steps INTEGER"] = "1";
+        stepReports_.push_back(status == ob::PlannerStatus::EXACT_SOLUTION
+                                   ? "step 1: solved with " + inner_
+                                   : "step 1: not solved: " + innerFailure(inner_, status, ptc));
         return status;
     }
 
@@ -321,6 +347,14 @@ namespace ompl_semantic
         auto q = std::dynamic_pointer_cast<PathPlanningQuery>(pdef_);
         if (!q)
             throw ompl::Exception(getName(), "the topological strategies need a PathPlanningQuery problem definition");
+        return tryCandidates(ptc, *q, [this, q](const ob::PlannerTerminationCondition &sub, const GoalCandidate &c,
+                                                const ob::GoalPtr &goal) { return solveTo(sub, *q, c, goal); });
+    }
+
+    ob::PlannerStatus MultiLevelPlanner::tryCandidates(const ob::PlannerTerminationCondition &ptc,
+                                                       const PathPlanningQuery &query, const Attempt &attempt)
+    {
+        const PathPlanningQuery *q = &query;
         // A query built by hand may carry only the single-place fields: that place is the one candidate.
         std::vector<GoalCandidate> own;
         const std::vector<GoalCandidate> *candidates = &q->candidates;
@@ -364,7 +398,7 @@ namespace ompl_semantic
             ob::GoalPtr goal = c.goal ? ob::GoalPtr(c.goal) : pdef_->getGoal();
             const ob::PlannerTerminationCondition sub =
                 last ? ptc : ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(share));
-            status = solveTo(sub, *q, c, goal);
+            status = attempt(sub, c, goal);
             properties_["goal candidates tried INTEGER"] = std::to_string(k + 1);
             if (status == ob::PlannerStatus::EXACT_SOLUTION)
             {

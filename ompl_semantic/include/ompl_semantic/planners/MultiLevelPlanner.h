@@ -1,6 +1,8 @@
 #pragma once
 
+#include <functional>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -92,6 +94,16 @@ namespace ompl_semantic
             int border = -1;  ///< the border reached; -1 for the last step (goal region)
         };
         ompl::base::PlannerStatus solveDirect(const ompl::base::PlannerTerminationCondition &ptc);
+        /** The inner planner on \a problem, sampling from the funnel \a spec if given, else uniformly. */
+        ompl::base::PlannerStatus solveDirectTo(const ompl::base::PlannerTerminationCondition &ptc,
+                                                const ompl::base::ProblemDefinitionPtr &problem,
+                                                const std::optional<samplers::FunnelSpec> &spec);
+        /** One attempt at one goal place: its condition (the candidate's share of the time), the place, its goal. */
+        using Attempt = std::function<ompl::base::PlannerStatus(const ompl::base::PlannerTerminationCondition &,
+                                                                const GoalCandidate &, const ompl::base::GoalPtr &)>;
+        /** The query's goal places in rank order, each with its share of the time, until one attempt solves. */
+        ompl::base::PlannerStatus tryCandidates(const ompl::base::PlannerTerminationCondition &ptc,
+                                                const PathPlanningQuery &q, const Attempt &attempt);
         /** Tries the query's goal places in rank order, each with its share of the time (solveTo). */
         ompl::base::PlannerStatus solveSteps(const ompl::base::PlannerTerminationCondition &ptc);
         /** The coarse plan to \a target and one inner query per step; \a targetGoal is the goal of the last step. */
