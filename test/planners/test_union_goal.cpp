@@ -1,8 +1,12 @@
 // Several goal places are one goal: on a board of four identical holes the query's goal is their union, the
 // topological strategies try the holes in goal_rank order and fall back to the next, occupied holes are left
 // out with their reason, a user's rule file replaces the preference, and several_goals: refuse gives the old error.
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <set>
 #include <string>
+#include <sys/wait.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -91,6 +95,19 @@ namespace
         return r;
     }
 
+    /** Runs the command-line tool; its standard output. */
+    std::string cli(const std::string &args, int &status)
+    {
+        const std::string cmd = std::string(OMPL_SEMANTIC_CLI) + " " + args + " 2>/dev/null";
+        FILE *p = popen(cmd.c_str(), "r");
+        std::string out;
+        std::array<char, 4096> buf{};
+        while (p && fgets(buf.data(), buf.size(), p))
+            out += buf.data();
+        status = p ? WEXITSTATUS(pclose(p)) : -1;
+        return out;
+    }
+
     /** The solved path ends in the goal region of \a place alone. */
     bool endsIn(const Outcome &r, const std::string &place)
     {
@@ -161,7 +178,7 @@ TEST(UnionGoal, EveryCandidateHoleEndsASolvedGtoPath)
     }
 }
 
-TEST(UnionGoal, GoSolvesIntoTheUnionAndSaysWhichHole)
+TEST(UnionGoal, GoTriesTheHolesInRankOrderAndSaysWhichItUsed)
 {
     ompl_semantic_test::ScratchDir dir;
     dir.write("scene.yaml", board());
@@ -285,4 +302,25 @@ TEST(UnionGoal, RefuseGivesTheOldErrorAndBadValuesAreLocated)
         EXPECT_THAT(e.what(), HasSubstr("bad.yaml:2:"));
         EXPECT_THAT(e.what(), HasSubstr("maybe"));
     }
+}
+
+TEST(UnionGoal, TheCommandLineShowsTheRankingWhyAHoleIsRejectedAndTheHoleUsed)
+{
+    ompl_semantic_test::ScratchDir dir;
+    dir.write("scene.yaml", board("  - name: other\n    class: ShapedObject\n    mobility: movable\n"
+                                  "    geometry: {type: box, size: [0.03, 0.02, 0.04]}\n"
+                                  "    pose: {position: [0.09, 0.0, 0.04]}\n"));
+    const std::string exp = dir.write("exp.yaml", experiment());
+    int status = -1;
+    EXPECT_THAT(cli("query " + exp, status), HasSubstr("goal ranking of insert_peg: 1. P4 ("));
+    EXPECT_EQ(status, 0);
+    const std::string why = cli("query " + exp + " --why 'rejected_hole(insert_peg, P5, occupied)'", status);
+    EXPECT_EQ(status, 0);
+    EXPECT_THAT(why, HasSubstr("occupies(other, P5)"));
+    const std::string plan = cli("plan " + exp + " --time 20 --out " + dir.path().string(), status);
+    EXPECT_EQ(status, 0) << plan;
+    EXPECT_THAT(plan, HasSubstr("goal place used: P4 (of 3 candidates)"));
+    // The old behaviour: refused, exit 2.
+    cli("plan " + dir.write("refuse.yaml", experiment("[shape_aligned]", ", several_goals: refuse")) + " --time 1", status);
+    EXPECT_EQ(status, 2);
 }
