@@ -29,7 +29,7 @@ namespace
 {
     /** A block with four cuboid holes in a row (x = -0.09, -0.03, 0.03, 0.09; places P2..P5) and a cuboid peg
         above its +x end, so that P5 is the nearest hole and P2 the farthest. \a extraBodies go under bodies. */
-    std::string board(const std::string &extraBodies = "")
+    std::string board(const std::string &extraBodies = "", const std::string &holeSize = "[0.0308, 0.0208]")
     {
         std::string s = "name: four_holes\nunits: metres\n"
                         "workspace: {min: [-0.3, -0.2, 0.0], max: [0.3, 0.2, 0.3]}\n"
@@ -40,7 +40,7 @@ namespace
         const char *xs[] = {"-0.09", "-0.03", "0.03", "0.09"};
         for (int i = 0; i < 4; ++i)
             s += "        - {name: h" + std::to_string(i + 1) +
-                 ", section: {shape: rectangle, size: [0.0308, 0.0208]}, at: [" + xs[i] + ", 0.0], depth: 0.04}\n";
+                 ", section: {shape: rectangle, size: " + holeSize + "}, at: [" + xs[i] + ", 0.0], depth: 0.04}\n";
         s += "    pose: {position: [0.0, 0.0, 0.025]}\n    semantics: {shape: cuboid}\n"
              "  - name: peg\n    class: ShapedObject\n    mobility: movable\n"
              "    geometry: {type: box, size: [0.03, 0.02, 0.04]}\n"
@@ -189,6 +189,21 @@ TEST(UnionGoal, GoTriesTheHolesInRankOrderAndSaysWhichItUsed)
     EXPECT_TRUE(endsIn(r, used));
     EXPECT_EQ(r.property("goal place index INTEGER"),
               std::to_string(r.setup->getQuery()->candidates[std::stoi(r.property("goal rank INTEGER")) - 1].placeIndex));
+}
+
+TEST(UnionGoal, GAndStockPlannersPlanIntoTheUnion)
+{
+    ompl_semantic_test::ScratchDir dir;
+    // Loose holes (5 mm radial clearance, 25 %), which plain RRTConnect solves: its goal tree grows from samples
+    // of every hole, and the path ends in one of them.
+    dir.write("scene.yaml", board("", "[0.04, 0.03]"));
+    const Outcome r = plan(dir.write("exp.yaml", experiment()), "G", 30.0);
+    ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+    const std::string used = r.planner->usedGoalPlace();
+    ASSERT_FALSE(used.empty());
+    EXPECT_TRUE(endsIn(r, used));
+    auto path = std::dynamic_pointer_cast<og::PathGeometric>(r.setup->getQuery()->getSolutionPath());
+    EXPECT_TRUE(r.setup->getQuery()->getGoal()->isSatisfied(path->getStates().back()));
 }
 
 TEST(UnionGoal, FallsBackToTheNextHoleWhenTheNearestIsBlocked)
