@@ -286,6 +286,27 @@ TEST(UnionGoal, AUserRuleFileReplacesThePreference)
     EXPECT_TRUE(endsIn(r, "P2"));
 }
 
+TEST(UnionGoal, AUserRuleWithAShippedRulesIdIsRefusedWithTheWayToReplaceThePreference)
+{
+    // The engine keeps both rules of the same id: a user who meant to replace the shipped ranking is told how.
+    ompl_semantic_test::ScratchDir dir;
+    dir.write("scene.yaml", board());
+    dir.write("same_id.yaml", "rules:\n"
+                              "  - id: goal_rank_default\n"
+                              "    rule: goal_rank(?a, ?p, ?c) :- goal_place(?a, ?p), topological_cost(?a, ?p, ?t), "
+                              "?c = 0 - ?t.\n");
+    try
+    {
+        makeQuerySetup(dir.write("exp.yaml", experiment("[shape_aligned]", "", "knowledge: [same_id.yaml]\n")));
+        FAIL() << "a rule with a shipped rule's id was accepted";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_THAT(e.what(), HasSubstr("same_id.yaml:2:9: rule 'goal_rank_default' has the id of a shipped rule"));
+        EXPECT_THAT(e.what(), HasSubstr("goal_preference"));
+    }
+}
+
 TEST(UnionGoal, RefuseGivesTheOldErrorAndBadValuesAreLocated)
 {
     ompl_semantic_test::ScratchDir dir;

@@ -80,6 +80,8 @@ namespace ompl_semantic::cli
                 knowledgeFiles.push_back(f);
         }
         if (!noShipped)
+            checkUserRuleIds(knowledgeFiles);
+        if (!noShipped)
             kb.loadFile((std::filesystem::path(datalog::shippedKnowledgeDir()) / "all.yaml").string());
         for (const auto &k : knowledgeFiles)
             kb.loadFile(k);

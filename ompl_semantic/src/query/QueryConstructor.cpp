@@ -4,9 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include <ompl/base/spaces/SE3StateSpace.h>
 
+#include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/ontology_rules/Value.h"
 #include "ompl_semantic/validators/SweptMotionValidator.h"
 
@@ -29,7 +31,55 @@ namespace ompl_semantic
             const auto &a = v.vec();
             return {a[0], a[1], a[2]};
         }
+        /** The ids of the rules of a knowledge file and of the files it imports, with where each is written. */
+        void collectRuleIds(const std::filesystem::path &file, std::set<std::string> &seen,
+                            std::vector<std::pair<std::string, FileLocation>> &ids)
+        {
+            if (!seen.insert(file.lexically_normal().string()).second)
+                return;
+            YAML::Node root;
+            try
+            {
+                root = YAML::LoadFile(file.string());
+            }
+            catch (const std::exception &)
+            {
+                return;  // the knowledge loader reports it, located
+            }
+            if (!root.IsMap())
+                return;
+            if (root["rules"] && root["rules"].IsSequence())
+                for (const auto &r : root["rules"])
+                    if (r.IsMap() && r["id"] && r["id"].IsScalar())
+                        ids.push_back({r["id"].as<std::string>(), locationOf(file.string(), r["id"])});
+            if (root["imports"] && root["imports"].IsSequence())
+                for (const auto &i : root["imports"])
+                    if (i.IsScalar())
+                        collectRuleIds(file.parent_path() / i.as<std::string>(), seen, ids);
+        }
     }  // namespace
+
+    void checkUserRuleIds(const std::vector<std::string> &files)
+    {
+        std::set<std::string> seen;
+        std::vector<std::pair<std::string, FileLocation>> shipped;
+        collectRuleIds(std::filesystem::path(dl::shippedKnowledgeDir()) / "all.yaml", seen, shipped);
+        std::set<std::string> shippedIds;
+        for (const auto &id : shipped)
+            shippedIds.insert(id.first);
+        for (const auto &f : files)
+        {
+            std::vector<std::pair<std::string, FileLocation>> own;
+            std::set<std::string> ownSeen = seen;  // a user file importing the shipped ones is not a clash
+            collectRuleIds(f, ownSeen, own);
+            for (const auto &[id, where] : own)
+                if (shippedIds.count(id))
+                    throw InputError(where, "rule '" + id + "' has the id of a shipped rule: a knowledge file adds rules "
+                                            "and cannot replace one (both would apply); give it another id. To replace "
+                                            "the preference among several goal places, derive goal_preference(?a, ?p, "
+                                            "?cost) (README: Several goal places)");
+        }
+    }
 
     void emitSceneFacts(const Environment &env, dl::KnowledgeBase &kb)
     {
@@ -179,6 +229,7 @@ namespace ompl_semantic
     dl::KnowledgeBase buildKnowledge(const Environment &env, const std::vector<ActionSpec> &actions,
                                      const std::vector<std::string> &extraFiles)
     {
+        checkUserRuleIds(extraFiles);
         dl::KnowledgeBase kb;
         kb.loadFile((std::filesystem::path(dl::shippedKnowledgeDir()) / "all.yaml").string());
         for (const auto &f : extraFiles)

@@ -25,6 +25,10 @@ namespace ompl_semantic
         connect get no fact. Computed here, not in the rules: the Datalog engine knows nothing of the graph. */
     void emitTopologicalCosts(const Environment &env, const ActionSpec &action, datalog::KnowledgeBase &kb);
 
+    /** \brief Refuses a user's knowledge file (or one it imports) with a rule whose id is a shipped rule's: the
+        engine would keep both, not replace the shipped one. \throws InputError located at the user's id. */
+    void checkUserRuleIds(const std::vector<std::string> &files);
+
     /** \brief Loads the shipped knowledge plus \a extraFiles, the scene's and the actions' facts, and
         evaluates. \throws InputError carrying every error diagnostic (file:line:col). */
     datalog::KnowledgeBase buildKnowledge(const Environment &env, const std::vector<ActionSpec> &actions,
