@@ -555,28 +555,10 @@ namespace ompl_semantic
             else
                 goal = targetGoal;
 
-            // Sampling restricted to the place crossed.
-            samplers::RegionSpec region;
-            samplers::Place sp;
             const bool goalStep = st.border < 0;
-            // For the goal place, the cells bound the object's leading point; shift them to bound its origin.
-            const Eigen::Vector3d shift =
-                goalStep ? Eigen::Vector3d(-(target.region.into * target.region.leadBody.norm())) : Eigen::Vector3d::Zero();
-            for (int c : fs.placeCells(st.place))
-                sp.cells.push_back({fs.cells()[c].box.min() + shift, fs.cells()[c].box.max() + shift});
-            region.places.push_back(sp);
-            region.fallbackProbability = goalStep ? 0.02 : 0.05;
-            if (options_.funnel)
-                region.orientation = funnelSpec(*q, target);  // the region sampler uses its orientation part only
+            // Drawn here whether or not the step needs the inner planner, so that a seed gives the same path as
+            // before the region was built only for the inner planner.
             const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
-            ob::StateSamplerAllocator alloc;
-            if (sp.cells.empty())
-                alloc = [](const ob::StateSpace *s) { return s->allocDefaultStateSampler(); };
-            else
-                alloc = samplers::RegionSampler::allocator(region, seed);
-            space->setStateSamplerAllocator([alloc, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
-                return std::make_shared<CountingSampler>(s, alloc(s), counter);
-            });
             if (!goalStep && options_.keyConfigurations)
             {
                 // The key configuration may be in plain sight of the current state: try the straight motion first.
@@ -617,6 +599,28 @@ namespace ompl_semantic
                     continue;
                 }
             }
+            // The inner planner samples in the place crossed: a box per free cell of it, built only now (the open
+            // space above a board of a thousand holes has tens of thousands of cells, and the straight motions
+            // above usually make the step without it).
+            samplers::RegionSpec region;
+            samplers::Place sp;
+            // For the goal place, the cells bound the object's leading point; shift them to bound its origin.
+            const Eigen::Vector3d shift =
+                goalStep ? Eigen::Vector3d(-(target.region.into * target.region.leadBody.norm())) : Eigen::Vector3d::Zero();
+            for (int c : fs.placeCells(st.place))
+                sp.cells.push_back({fs.cells()[c].box.min() + shift, fs.cells()[c].box.max() + shift});
+            region.places.push_back(std::move(sp));
+            region.fallbackProbability = goalStep ? 0.02 : 0.05;
+            if (options_.funnel)
+                region.orientation = funnelSpec(*q, target);  // the region sampler uses its orientation part only
+            ob::StateSamplerAllocator alloc;
+            if (region.places.front().cells.empty())
+                alloc = [](const ob::StateSpace *s) { return s->allocDefaultStateSampler(); };
+            else
+                alloc = samplers::RegionSampler::allocator(std::move(region), seed);
+            space->setStateSamplerAllocator([alloc, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+                return std::make_shared<CountingSampler>(s, alloc(s), counter);
+            });
             auto sub = std::make_shared<ob::ProblemDefinition>(si_);
             sub->addStartState(current.get());
             sub->setGoal(goal);
