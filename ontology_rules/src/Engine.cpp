@@ -1392,6 +1392,11 @@ namespace ompl_semantic::datalog
         provData.clear();
         derived = 0;
         evaluationStart = std::chrono::steady_clock::now();
+        // The default time budget grows with the input (3 s, plus 20 us per base fact): a large model's program
+        // is not stopped for its size, while a small program that never terminates still ends in seconds.
+        if (!timeLimitSet)
+            timeLimit = 3.0 + 20e-6 * static_cast<double>(facts.size());
+
         nextMemoryCheck = 1u << 14;
         for (const auto &name : names)
         {
@@ -1503,7 +1508,7 @@ namespace ompl_semantic::datalog
             if (elapsed > timeLimit)
             {
                 char buffer[64];
-                std::snprintf(buffer, sizeof buffer, "%g s", timeLimit);
+                std::snprintf(buffer, sizeof buffer, "%.3g s", timeLimit);
                 stop(std::string("evaluation time limit of ") + buffer + " (" + std::to_string(derived) +
                          " facts derived)",
                      "setEvaluationBudget or options: time_limit", t);
@@ -1848,6 +1853,7 @@ namespace ompl_semantic::datalog
         if (!(seconds > 0.0) || bytes == 0)
             throw std::invalid_argument("setEvaluationBudget: the time and the memory must be positive");
         impl_->timeLimit = seconds;
+        impl_->timeLimitSet = true;
         impl_->memoryLimit = bytes;
     }
 

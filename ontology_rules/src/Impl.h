@@ -302,6 +302,7 @@ namespace ompl_semantic::datalog
         std::size_t limit = 100000000;
         /** The evaluation budget (KnowledgeBase::setEvaluationBudget, options: time_limit, memory_limit). */
         double timeLimit = 3.0;                     // seconds of evaluate(), wall clock
+        bool timeLimitSet = false;                  // else 3 s + 20 us per base fact, set by evaluate()
         std::size_t memoryLimit = std::size_t(1) << 30;  // bytes of the engine's own fact storage
         bool provenance = true;
 

@@ -709,7 +709,10 @@ namespace ompl_semantic::datalog
                     };
                     double x = 0.0;
                     if (positive("time_limit", x))
+                    {
                         kb.timeLimit = x;
+                        kb.timeLimitSet = true;
+                    }
                     if (positive("memory_limit", x))
                         kb.memoryLimit = static_cast<std::size_t>(std::min(x, 1e12) * 1024.0 * 1024.0);
                 }

@@ -88,7 +88,7 @@ namespace ompl_semantic::datalog
 
         /** \brief Maximum number of derived facts (default 10^8); evaluate() throws when it is hit. */
         void setDerivedFactLimit(std::size_t n);
-        /** \brief The budget of evaluate(): at most \a seconds of wall-clock time (default 3) and at most \a bytes of
+        /** \brief The budget of evaluate(): at most \a seconds of wall-clock time (default 3 s plus 20 us per base fact) and at most \a bytes of
             fact storage (default 1 GiB: tuples, hash tables, indexes, provenance and interned values, counted by the
             engine from its containers, so the same program stops at the same fact). evaluate() throws a located
             DatalogError at the rule being evaluated when either is exceeded, so that a rule that never terminates
