@@ -16,10 +16,14 @@ import sys
 from collections import defaultdict
 
 
+STRATEGIES = {"G", "GT", "GTS", "GO", "GTO"}  # the library's own; the others are stock OMPL planners
+
+
 def load(dirs):
     """campaign -> action -> planner -> list of (solved, time, limit, revalidated, reason)"""
     data = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
     oracle = {}
+    gto_oracle = set()
     for d in dirs:
         for campaign in sorted(p for p in pathlib.Path(d).iterdir() if (p / "runs").is_dir()):
             for rec_file in sorted((campaign / "runs").glob("*/*/*.json")):
@@ -35,8 +39,14 @@ def load(dirs):
                 else:
                     reason = "early"
                 data[campaign.name][rec["action"]][rec["planner"]].append((solved, t, limit, reason))
+            # The oracle measured beside GTO's runs (the first directory that has them), else the first one found.
+            has_gto = (campaign / "runs").glob("*/GTO/*.json")
             for o in (campaign / "oracle").glob("*.json") if (campaign / "oracle").is_dir() else []:
-                oracle[(campaign.name, o.stem)] = json.loads(o.read_text()).get("seconds")
+                key = (campaign.name, o.stem)
+                if key not in oracle or next(has_gto, None) is not None and key not in gto_oracle:
+                    oracle[key] = json.loads(o.read_text()).get("seconds")
+                    if (campaign / "runs" / o.stem / "GTO").is_dir():
+                        gto_oracle.add(key)
     return data, oracle
 
 
@@ -48,9 +58,10 @@ def cell_time(runs):
 
 def main():
     data, oracle = load(sys.argv[1:])
-    print("| campaign | action | GTO solved | GTO median (s) | x oracle | best other planner | its solved "
-          "(limit) | its median (s) | GTO speed-up | unsolved runs of the others: out of time / stopped early |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| campaign | action | GTO solved | GTO median (s) | x oracle | GO solved (limit) | GO median (s) | best stock "
+          "planner | its solved (limit) | its median (s) | GTO speed-up over best stock | unsolved runs of the others: "
+          "out of time / stopped early |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for campaign in sorted(data):
         for action in sorted(data[campaign]):
             planners = data[campaign][action]
@@ -64,21 +75,29 @@ def main():
             for name, runs in planners.items():
                 if name == "GTO":
                     continue
-                med, cens = cell_time(runs)
                 out_of_time += sum(1 for *_, r in runs if r == "time")
                 early += sum(1 for *_, r in runs if r == "early")
+                if name in STRATEGIES:
+                    continue
+                med, cens = cell_time(runs)
                 if bmed is None or med < bmed:
                     best, bmed, bcens = name, med, cens
+            go = planners.get("GO")
+            if go:
+                go_cell = f"{sum(1 for s, *_ in go if s)}/{len(go)} ({'/'.join(f'{lim:g}' for lim in sorted({l for *_, l, _ in go}))} s)"
+                go_med = f"{cell_time(go)[0]:.3f}"
+            else:
+                go_cell, go_med = "-", "-"
             o = oracle.get((campaign, action))
             xo = f"{gmed / o:.1f}" if o else "-"
             if best is None:
-                print(f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | - | - | - | - | - |")
+                print(f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | {go_cell} | {go_med} | - | - | - | - | - |")
                 continue
             runs = planners[best]
             bsolved = sum(1 for s, *_ in runs if s)
             limits = sorted({lim for *_, lim, _ in runs})
             speed = ("≥" if bcens and not gcens else "") + f"{bmed / gmed:.0f}"
-            print(f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | {best} | {bsolved}/{len(runs)} "
+            print(f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | {go_cell} | {go_med} | {best} | {bsolved}/{len(runs)} "
                   f"({'/'.join(f'{lim:g}' for lim in limits)} s) | {bmed:.3f} | {speed} | {out_of_time} / {early} |")
 
 
