@@ -561,6 +561,24 @@ namespace ompl_semantic
     {
         if (startPlace == goalPlace)
             return {-1};
+        // The goal place has one border, on the start's place, and no place costs less per metre than the start's:
+        // then that border alone is the shortest path (any other reaches the same border along a longer polyline
+        // whose every segment costs at least as much per metre), found without searching the border graph, which
+        // on a board of n holes above one open space has n^2 / 2 arcs.
+        if (goalPlace >= 0 && startPlace >= 0 && goalPlace < static_cast<int>(impl_->placeBorders.size()) &&
+            impl_->placeBorders[static_cast<std::size_t>(goalPlace)].size() == 1)
+        {
+            const int b = impl_->placeBorders[static_cast<std::size_t>(goalPlace)].front();
+            if (borders_[b].placeA == startPlace || borders_[b].placeB == startPlace)
+            {
+                const double startCost = placeCost(startPlace);
+                bool cheapest = true;
+                for (int p = 0; p < static_cast<int>(impl_->placeBorders.size()) && cheapest; ++p)
+                    cheapest = placeCost(p) >= startCost;
+                if (cheapest)
+                    return {b};
+            }
+        }
         // Dijkstra over the border graph plus a start node s and a goal node g, as Boost.Graph's
         // dijkstra_shortest_paths runs it on that graph (its 4-ary heap, its relaxation, the arcs of each node in
         // the order they were added: the other borders of each of its places, ascending, then s, then g), so
