@@ -277,37 +277,27 @@ TEST(KnowledgeBase, ArithmeticFaultsAreLocatedErrors)
 TEST(KnowledgeBase, EvaluationBudgetStopsARunawayRule)
 {
     const char *runaway = "facts:\n  - n(0)\nrules:\n  - n(?y) :- n(?x), ?y = ?x + 1.\n";
-    {
+    // The error evaluate() throws under the budget (seconds, bytes), or "" if it ends.
+    auto errorUnder = [&](double seconds, std::size_t bytes) -> std::string {
         KnowledgeBase kb;
         kb.loadString(runaway, "runaway.yaml");
-        kb.setEvaluationBudget(1000.0, std::size_t(8) << 20);
+        kb.setEvaluationBudget(seconds, bytes);
         try
         {
             kb.evaluate();
-            FAIL() << "the memory budget did not stop the rule";
         }
         catch (const DatalogError &e)
         {
-            EXPECT_NE(std::string(e.what()).find("runaway.yaml:4:5: error: memory limit of 8 MiB"), std::string::npos)
-                << e.what();
+            return e.what();
         }
-    }
-    {
-        KnowledgeBase kb;
-        kb.loadString(runaway, "runaway.yaml");
-        kb.setEvaluationBudget(0.05, std::size_t(1) << 40);
-        try
-        {
-            kb.evaluate();
-            FAIL() << "the time budget did not stop the rule";
-        }
-        catch (const DatalogError &e)
-        {
-            EXPECT_NE(std::string(e.what()).find("runaway.yaml:4:5: error: evaluation time limit of 0.05 s"),
-                      std::string::npos)
-                << e.what();
-        }
-    }
+        return "";
+    };
+    const std::string byMemory = errorUnder(1000.0, std::size_t(8) << 20);
+    EXPECT_NE(byMemory.find("runaway.yaml:4:5: error: memory limit of 8 MiB"), std::string::npos)
+        << "the memory budget did not stop the rule: " << byMemory;
+    const std::string byTime = errorUnder(0.05, std::size_t(1) << 40);
+    EXPECT_NE(byTime.find("runaway.yaml:4:5: error: evaluation time limit of 0.05 s"), std::string::npos)
+        << "the time budget did not stop the rule: " << byTime;
     KnowledgeBase kb;
     EXPECT_THROW(kb.setEvaluationBudget(0.0, 1), std::invalid_argument);
     EXPECT_THROW(kb.setEvaluationBudget(1.0, 0), std::invalid_argument);

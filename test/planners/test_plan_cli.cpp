@@ -7,19 +7,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "CliTestUtil.h"
+
 namespace
 {
-    std::string run(const std::string &args, int &status)
-    {
-        const std::string cmd = std::string(OMPL_SEMANTIC_CLI) + " " + args + " 2>/dev/null";
-        FILE *p = popen(cmd.c_str(), "r");
-        std::string out;
-        std::array<char, 4096> buf{};
-        while (p && fgets(buf.data(), buf.size(), p))
-            out += buf.data();
-        status = p ? WEXITSTATUS(pclose(p)) : -1;
-        return out;
-    }
 
     std::string slurp(const std::string &path)
     {
@@ -38,7 +29,7 @@ TEST(PlanCli, SameSeedGivesTheSamePath)
     {
         const std::string out = ::testing::TempDir() + "/plan_seed_" + std::to_string(k);
         int status = 0;
-        const auto j = nlohmann::json::parse(run("plan " + exp + " --action 3 --seed 7 --time 30 --json --out " + out, status));
+        const auto j = nlohmann::json::parse(ompl_semantic_test::runCli("plan " + exp + " --action 3 --seed 7 --time 30 --json --out " + out, status));
         ASSERT_EQ(status, 0);
         EXPECT_TRUE(j["solved"].get<bool>());
         EXPECT_TRUE(j["revalidated"].get<bool>());
@@ -53,6 +44,6 @@ TEST(PlanCli, SameSeedGivesTheSamePath)
 TEST(PlanCli, UnknownPlannerIsBadInput)
 {
     int status = 0;
-    run("plan " + std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/config/pen_penbox_plan.yaml --planner NoSuchPlanner", status);
+    ompl_semantic_test::runCli("plan " + std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/config/pen_penbox_plan.yaml --planner NoSuchPlanner", status);
     EXPECT_EQ(status, 2);
 }

@@ -20,6 +20,8 @@
 #include "ompl_semantic/query/QueryConstructor.h"
 #include "ompl_semantic/setup/QuerySetup.h"
 
+#include "CliTestUtil.h"
+
 using namespace ompl_semantic;
 using ::testing::HasSubstr;
 namespace ob = ompl::base;
@@ -95,18 +97,6 @@ namespace
         return r;
     }
 
-    /** Runs the command-line tool; its standard output. */
-    std::string cli(const std::string &args, int &status)
-    {
-        const std::string cmd = std::string(OMPL_SEMANTIC_CLI) + " " + args + " 2>/dev/null";
-        FILE *p = popen(cmd.c_str(), "r");
-        std::string out;
-        std::array<char, 4096> buf{};
-        while (p && fgets(buf.data(), buf.size(), p))
-            out += buf.data();
-        status = p ? WEXITSTATUS(pclose(p)) : -1;
-        return out;
-    }
 
     /** The solved path ends in the goal region of \a place alone. */
     bool endsIn(const Outcome &r, const std::string &place)
@@ -348,15 +338,15 @@ TEST(UnionGoal, TheCommandLineShowsTheRankingWhyAHoleIsRejectedAndTheHoleUsed)
                                   "    pose: {position: [0.09, 0.0, 0.04]}\n"));
     const std::string exp = dir.write("exp.yaml", experiment());
     int status = -1;
-    EXPECT_THAT(cli("query " + exp, status), HasSubstr("goal ranking of insert_peg: 1. P4 ("));
+    EXPECT_THAT(ompl_semantic_test::runCli("query " + exp, status), HasSubstr("goal ranking of insert_peg: 1. P4 ("));
     EXPECT_EQ(status, 0);
-    const std::string why = cli("query " + exp + " --why 'rejected_hole(insert_peg, P5, occupied)'", status);
+    const std::string why = ompl_semantic_test::runCli("query " + exp + " --why 'rejected_hole(insert_peg, P5, occupied)'", status);
     EXPECT_EQ(status, 0);
     EXPECT_THAT(why, HasSubstr("occupies(other, P5)"));
-    const std::string plan = cli("plan " + exp + " --time 20 --out " + dir.path().string(), status);
+    const std::string plan = ompl_semantic_test::runCli("plan " + exp + " --time 20 --out " + dir.path().string(), status);
     EXPECT_EQ(status, 0) << plan;
     EXPECT_THAT(plan, HasSubstr("goal place used: P4 (of 3 candidates)"));
     // The old behaviour: refused, exit 2.
-    cli("plan " + dir.write("refuse.yaml", experiment("[shape_aligned]", ", several_goals: refuse")) + " --time 1", status);
+    ompl_semantic_test::runCli("plan " + dir.write("refuse.yaml", experiment("[shape_aligned]", ", several_goals: refuse")) + " --time 1", status);
     EXPECT_EQ(status, 2);
 }

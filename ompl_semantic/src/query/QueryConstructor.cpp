@@ -207,16 +207,10 @@ namespace ompl_semantic
             if (pl.kind != Place::Kind::Hole || (pl.body != a.reference && pl.name != a.reference))
                 continue;
             const Eigen::Vector3d opening = pl.openingCenter();
-            // A hole whose only opening gives onto the start's place (every hole of a board the object starts
-            // above): the shortest path is that border alone, by the triangle inequality, the path the search below
-            // finds; without the search, costing a board's n holes is linear in n, not n searches of n^2 arcs.
-            const std::vector<int> own = fs.bordersOf(static_cast<int>(i));
-            std::vector<int> path;
-            if (own.size() == 1 && startPlace != static_cast<int>(i) &&
-                (fs.borders()[own[0]].placeA == startPlace || fs.borders()[own[0]].placeB == startPlace))
-                path = own;
-            else
-                path = fs.topologicalPath(start, startPlace, opening, static_cast<int>(i), [](int) { return 1.0; });
+            // Unit costs: for a hole whose one opening gives onto the start's place (every hole of a board the object
+            // starts above) topologicalPath returns that border without searching the graph.
+            const std::vector<int> path =
+                fs.topologicalPath(start, startPlace, opening, static_cast<int>(i), [](int) { return 1.0; });
             if (path.empty())
                 continue;
             double length = 0.0;
