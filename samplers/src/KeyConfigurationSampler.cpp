@@ -59,6 +59,8 @@ namespace ompl_semantic
                     q = Eigen::AngleAxisd(rng_.uniformReal(-pi, pi), orientation_.primary.worldTarget.normalized()) * q;
                 if (params_.jitterAngle > 0.0)
                     q = rotationInBall(q, params_.jitterAngle, rng_);
+                if (reference_ && a % 2 == 0)
+                    q = nearestToReference();
 
                 if (accept(state, p, q))
                 {
@@ -89,6 +91,30 @@ namespace ompl_semantic
                     }
             }
             return false;
+        }
+
+        Eigen::Quaterniond KeyConfigurationSampler::nearestToReference() const
+        {
+            const Eigen::Quaterniond &ref = *reference_;
+            if (orientation_.rollConstrained())
+            {
+                // q and -q are one rotation: angularDistance handles that.
+                std::size_t best = 0;
+                for (std::size_t i = 1; i < targets_.size(); ++i)
+                    if (targets_[i].angularDistance(ref) < targets_[best].angularDistance(ref))
+                        best = i;
+                return targets_[best];
+            }
+            // Free roll about the world axis w: ref = D * target; the twist of D about w is the roll that leaves the
+            // least rotation (the swing) to make.
+            const Eigen::Vector3d w = orientation_.primary.worldTarget.normalized();
+            const Eigen::Quaterniond d = ref * targets_.front().conjugate();
+            const double along = d.vec().dot(w);
+            const double norm = std::hypot(d.w(), along);
+            if (norm < 1e-12)
+                return targets_.front();  // a half turn about an axis normal to w: every roll is as near
+            const Eigen::Quaterniond twist(d.w() / norm, along * w.x() / norm, along * w.y() / norm, along * w.z() / norm);
+            return (twist * targets_.front()).normalized();
         }
 
         std::vector<ob::ScopedState<>> KeyConfigurationSampler::sampleMany(std::size_t count,

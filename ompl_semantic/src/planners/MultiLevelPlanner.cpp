@@ -14,6 +14,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include "ompl_semantic/corridor/CellCorridor.h"
 #include "ompl_semantic/environment/CollisionWorld.h"
 #include "ompl_semantic/planners/CountingSampler.h"
 #include "ompl_semantic/planners/OmplQuirks.h"
@@ -107,6 +108,8 @@ namespace ompl_semantic
             declareParam<unsigned>("key_attempts", this, &MultiLevelPlanner::setKeyAttempts,
                                    &MultiLevelPlanner::getKeyAttempts, "0:1:100000");
         }
+        if (options_.keyConfigurations && options_.funnel)
+            declareParam<bool>("corridor", this, &MultiLevelPlanner::setCorridor, &MultiLevelPlanner::getCorridor, "0,1");
         if (options_.topological || options_.funnel)  // the strategies that try several goal places in turn
             declareParam<double>("candidate_time", this, &MultiLevelPlanner::setCandidateTime,
                                  &MultiLevelPlanner::getCandidateTime, "0.:0.1:3600.");
@@ -300,7 +303,8 @@ namespace ompl_semantic
     }
 
     bool MultiLevelPlanner::alignedKey(const InsertionRegion &entry, double clearance,
-                                       const ob::PlannerTerminationCondition &ptc, ob::State *key, std::uint64_t &tries)
+                                       const ob::PlannerTerminationCondition &ptc, const ob::State *reference,
+                                       ob::State *key, std::uint64_t &tries)
     {
         // Aligned as the constraints say, with the leading point just outside the opening.
         const double margin = std::max(2.0 * clearance, 1e-3);
@@ -315,6 +319,8 @@ namespace ompl_semantic
         kp.inPlaneSteps = 1;
         samplers::KeyConfigurationSampler keys(si_, spec, entry.orientation, kp);
         keys.setLocalSeed(static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30)));
+        if (reference)
+            keys.setReferenceOrientation(Eigen::Quaterniond(stateToPose(reference).linear()));
         const bool found = keys.sample(key, ptc, attemptsOrUnlimited(keyAttempts_));
         tries = keys.attempts();
         return found;
@@ -416,6 +422,126 @@ namespace ompl_semantic
             stepReports_.push_back("goal place " + c.place + " failed: falling back to " + (*candidates)[k + 1].place);
         }
         return status;
+    }
+
+    bool MultiLevelPlanner::keyStep(const ob::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
+                                    ob::State *current, const ob::State *key, og::PathGeometric &path,
+                                    std::string &report)
+    {
+        const FreeSpace &fs = env_->freeSpace();
+        const ob::StateSpacePtr space = si_->getStateSpace();
+        const Eigen::Isometry3d keyPose = stateToPose(key);
+        const Eigen::Quaterniond turned(keyPose.linear());
+        ob::ScopedState<> a(space), b(space);
+        auto at = [&](const Eigen::Vector3d &p, ob::State *s) {
+            Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+            pose.linear() = turned.toRotationMatrix();
+            pose.translation() = p;
+            poseToState(pose, s);
+        };
+        auto finish = [&](std::vector<const ob::State *> states, const std::string &how) {
+            for (const ob::State *s : states)
+                path.append(s);
+            path.append(key);
+            space->copyState(current, key);
+            report = how;
+            return true;
+        };
+        // Turned on the spot when that is free, every later motion is a translation, checked exactly and cheaply
+        // (SweptMotionValidator); a motion that turns on the way is checked by conservative advancement, in steps
+        // as short as the clearance near the opening. Else (a peg lying on a shelf cannot stand up where it lies)
+        // turned at the centre of one of the nearest free cells, reached by a translation.
+        ob::ScopedState<> turnedStart(space), moved(space);
+        at(stateToPose(current).translation(), turnedStart.get());
+        bool turnFirst = si_->isValid(turnedStart.get()) && si_->checkMotion(current, turnedStart.get());
+        bool moveFirst = false;
+        std::shared_ptr<const corridor::PlaceCellGraph> &graph = cellGraphs_[place];
+        if (!turnFirst)
+        {
+            if (!graph)
+                graph = std::make_shared<const corridor::PlaceCellGraph>(fs, env_->scene().workspace, place);
+            const Eigen::Isometry3d from = stateToPose(current);
+            for (int c : corridor::nearestCells(fs, *graph, from.translation(), 64))
+            {
+                if (ptc)
+                    return false;
+                Eigen::Isometry3d there = from;
+                there.translation() = fs.cells()[static_cast<std::size_t>(c)].box.center();
+                poseToState(there, moved.get());
+                at(there.translation(), turnedStart.get());
+                if (si_->isValid(moved.get()) && si_->isValid(turnedStart.get()) &&
+                    si_->checkMotion(current, moved.get()) && si_->checkMotion(moved.get(), turnedStart.get()))
+                {
+                    moveFirst = turnFirst = true;
+                    break;
+                }
+            }
+        }
+        std::vector<const ob::State *> prefix;
+        std::string how;
+        if (moveFirst)
+        {
+            prefix.push_back(moved.get());
+            how = "moved to a free cell, turned there, then ";
+        }
+        else if (turnFirst)
+            how = "turned on the spot, then ";
+        if (turnFirst)
+            prefix.push_back(turnedStart.get());
+        if (turnFirst && si_->checkMotion(turnedStart.get(), key))
+            return finish(prefix, how + "straight");
+        if (si_->checkMotion(current, key))
+            return finish({}, "straight");
+        if (!options_.funnel || !corridor_)
+            return false;
+
+        // Out of sight (a wall, a roof on the way): the body, turned, follows the centres of the place's free cells.
+        if (!graph)
+            graph = std::make_shared<const corridor::PlaceCellGraph>(fs, env_->scene().workspace, place);
+        const ob::State *start = turnFirst ? turnedStart.get() : current;
+        corridor::CorridorRequest request;
+        request.from = stateToPose(start).translation();
+        request.to = keyPose.translation();
+        request.pointValid = [&](const Eigen::Vector3d &p) {
+            at(p, a.get());
+            return si_->isValid(a.get());
+        };
+        request.segmentValid = [&](const Eigen::Vector3d &p, const Eigen::Vector3d &q, bool fromStart) {
+            if (fromStart)
+                space->copyState(a.get(), start);
+            else
+                at(p, a.get());
+            at(q, b.get());
+            return si_->checkMotion(a.get(), b.get());
+        };
+        request.stop = [&ptc] { return static_cast<bool>(ptc); };
+        for (const Eigen::Vector3d &v : object.mesh.vertices)
+            request.bodyBox.extend(turned * v);
+        corridor::CorridorStats stats;
+        const std::vector<Eigen::Vector3d> points = corridor::findCorridor(fs, *graph, request, &stats);
+        // Summed over the steps of the run that searched a corridor.
+        auto add = [this](const std::string &name, std::size_t value) {
+            const auto it = properties_.find(name);
+            properties_[name] = std::to_string((it == properties_.end() ? 0 : std::stoull(it->second)) + value);
+        };
+        add("corridor searches INTEGER", stats.searches);
+        add("corridor segment checks INTEGER", stats.segmentChecks);
+        add("corridor point checks INTEGER", stats.pointChecks);
+        *samples_ += stats.pointChecks;
+        if (points.size() < 2)
+            return false;
+        add("corridor steps INTEGER", 1);
+        std::vector<ob::ScopedState<>> inner;
+        for (std::size_t i = 1; i + 1 < points.size(); ++i)
+        {
+            inner.emplace_back(space);
+            at(points[i], inner.back().get());
+        }
+        for (const auto &st : inner)
+            prefix.push_back(st.get());
+        return finish(prefix, how + "along " + std::to_string(points.size() - 1) +
+                                  " straight motions through the free cells of " +
+                                  env_->scene().places[static_cast<std::size_t>(place)].name);
     }
 
     ob::PlannerStatus MultiLevelPlanner::solveTo(const ob::PlannerTerminationCondition &ptc, const PathPlanningQuery &query,
@@ -522,7 +648,7 @@ namespace ompl_semantic
                 std::uint64_t tries = 0;
                 const bool aligned = options_.keyConfigurations && bd.opening && (next == target.placeIndex || passage);
                 if (aligned && next == target.placeIndex)
-                    found = alignedKey(target.region, clearance, ptc, key.get(), tries);
+                    found = alignedKey(target.region, clearance, ptc, current.get(), key.get(), tries);
                 else if (aligned)
                 {
                     Entry in;
@@ -533,7 +659,7 @@ namespace ompl_semantic
                     in.region.orientation = passage->orientation;
                     // Enter along the direction of travel, whichever opening it is.
                     in.region.orientation.primary.worldTarget = in.region.into;
-                    found = alignedKey(in.region, std::max(passage->clearance, 1e-5), ptc, key.get(), tries);
+                    found = alignedKey(in.region, std::max(passage->clearance, 1e-5), ptc, current.get(), key.get(), tries);
                     entry = in;
                 }
                 else
@@ -561,14 +687,13 @@ namespace ompl_semantic
             const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
             if (!goalStep && options_.keyConfigurations)
             {
-                // The key configuration may be in plain sight of the current state: try the straight motion first.
+                // The key configuration may be in plain sight, or out of sight behind a wall.
                 const ob::State *target = goal->as<ob::GoalState>()->getState();
-                if (si_->checkMotion(current.get(), target))
+                std::string how;
+                if (keyStep(ptc, object, st.place, current.get(), target, *result, how))
                 {
-                    result->append(target);
-                    space->copyState(current.get(), target);
                     properties_[label + " time REAL"] = std::to_string(seconds(t));
-                    stepReports_.push_back(label + ": straight motion to the key configuration at border " +
+                    stepReports_.push_back(label + ": " + how + " to the key configuration at border " +
                                            fs.borders()[st.border].name);
                     continue;
                 }

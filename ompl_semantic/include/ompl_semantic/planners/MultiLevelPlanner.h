@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_semantic/environment/Environment.h"
@@ -17,6 +18,11 @@
 
 namespace ompl_semantic
 {
+    namespace corridor
+    {
+        class PlaceCellGraph;
+    }
+
     /** \brief What a strategy uses of the multi-level model (paper 2.4.2 and 3.6). */
     struct StrategyOptions
     {
@@ -79,6 +85,11 @@ namespace ompl_semantic
         const std::string &getFunnelProfile() const { return profile_; }
         void setNarrowCost(double c) { narrowCost_ = c; }
         double getNarrowCost() const { return narrowCost_; }
+        /** \brief GTO: when a key configuration is out of sight, follow the free cells of the place to it before
+            running the inner planner (default true; false: the inner planner takes every such step, as in the
+            paper). */
+        void setCorridor(bool on) { corridor_ = on; }
+        bool getCorridor() const { return corridor_; }
         void setKeyAttempts(unsigned n) { keyAttempts_ = n; }
         unsigned getKeyAttempts() const { return keyAttempts_; }
         /** \brief Seconds the topological strategies give each goal place but the last before falling back to the next
@@ -111,13 +122,24 @@ namespace ompl_semantic
                                           const GoalCandidate &target, const ompl::base::GoalPtr &targetGoal);
         ompl::base::PlannerPtr makeInner() const;
         /** A collision-free configuration aligned with \a entry's orientation, its leading point just outside the
-            opening (a margin from the clearance); tries while the condition allows (key_attempts, 0 = no bound). */
+            opening (a margin from the clearance); tries while the condition allows (key_attempts, 0 = no bound).
+            Every other try takes the allowed orientation nearest \a reference's (the body's where the step starts):
+            the less it turns, the cheaper and likelier the motion there. */
         bool alignedKey(const InsertionRegion &entry, double clearance, const ompl::base::PlannerTerminationCondition &ptc,
-                        ompl::base::State *key, std::uint64_t &tries);
+                        const ompl::base::State *reference, ompl::base::State *key, std::uint64_t &tries);
         /** A collision-free configuration of random orientation with its origin on \a border (no orientation
             knowledge: GT, GTS and every border that is no hole's opening). */
         bool randomKey(const Border &border, const ompl::base::PlannerTerminationCondition &ptc, ompl::base::State *key,
                        std::uint64_t &tries);
+        /** GTO's motions to the key configuration \a key from \a current, both in \a place, in this order: turned on
+            the spot (or at the nearest free cell where it can turn) then straight; straight; with the funnel, the
+            body turned to the key's orientation along the centres of the place's free cells (corridor::findCorridor).
+            Every motion is checked by the space's validator. Appends the states to \a path, moves \a current to
+            \a key and says how in \a report; false, with nothing appended, when none works (the inner planner then
+            takes the step). */
+        bool keyStep(const ompl::base::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
+                     ompl::base::State *current, const ompl::base::State *key, ompl::geometric::PathGeometric &path,
+                     std::string &report);
         /** The funnel (orientation schedule and approach-axis bias) towards the query's goal region. */
         samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q) const;
         samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q, const GoalCandidate &goal) const;
@@ -137,12 +159,14 @@ namespace ompl_semantic
         double narrowCost_ = 10.0;
         std::string profile_ = "exponential";
         unsigned keyAttempts_ = 0;  ///< 0: no bound, the time limit decides
+        bool corridor_ = true;
         double candidateTime_ = 0.0;
         std::string usedGoalPlace_;
         ompl::RNG rng_;
         std::map<std::string, std::string> properties_;
         std::vector<std::string> stepReports_;
         std::shared_ptr<std::uint64_t> samples_;
+        std::map<int, std::shared_ptr<const corridor::PlaceCellGraph>> cellGraphs_;  ///< per place, built on demand
     };
 
     /** \brief Allocates one of the strategies by name: G, GT, GTS, GO, GTO. \throws std::invalid_argument. */

@@ -75,6 +75,14 @@ namespace ompl_semantic
                                                               const ompl::base::PlannerTerminationCondition &ptc,
                                                               unsigned maxAttemptsEach);
 
+            /** \brief Every other candidate (the first, the third, ...) takes, of the orientations the spec allows,
+                the one nearest \a q: the body then turns as little as it can from where it is (for a free roll,
+                the twist of the rotation from the representative target to \a q about the primary axis). The
+                random draws are made all the same, so a seed gives the same positions. */
+            void setReferenceOrientation(const Eigen::Quaterniond &q)
+            {
+                reference_ = q.normalized();
+            }
             void setLocalSeed(std::uint_fast32_t seed)
             {
                 rng_.setLocalSeed(seed);
@@ -125,7 +133,10 @@ namespace ompl_semantic
             BorderSpec border_;
             GoalOrientationSpec orientation_;
             KeySearchParams params_;
+            /** The allowed orientation nearest reference_. */
+            Eigen::Quaterniond nearestToReference() const;
             std::vector<Eigen::Quaterniond> targets_;
+            std::optional<Eigen::Quaterniond> reference_;
             Eigen::Vector3d normal_, u_, v_;  // orthonormal: normal and two in-plane axes
             ompl::RNG rng_;
             std::uint64_t attempts_ = 0, checks_ = 0, successes_ = 0, localSuccesses_ = 0;
