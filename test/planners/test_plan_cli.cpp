@@ -41,6 +41,26 @@ TEST(PlanCli, SameSeedGivesTheSamePath)
     EXPECT_EQ(paths[0], paths[1]);
 }
 
+TEST(PlanCli, SameSeedGivesTheSamePathAlongACorridor)
+{
+    // GTO's step behind the wall and under the roof goes along the free cells (corridor): deterministic too.
+    const std::string exp = std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/config/generality/cluttered_sorter.yaml";
+    std::string paths[2];
+    for (int k = 0; k < 2; ++k)
+    {
+        const std::string out = ::testing::TempDir() + "/plan_corridor_seed_" + std::to_string(k);
+        int status = 0;
+        const auto j = nlohmann::json::parse(
+            ompl_semantic_test::runCli("plan " + exp + " --action 3 --seed 5 --time 30 --json --out " + out, status));
+        ASSERT_EQ(status, 0);
+        EXPECT_TRUE(j["solved"].get<bool>());
+        EXPECT_NE(j["steps"][0].get<std::string>().find("through the free cells"), std::string::npos) << j["steps"][0];
+        paths[k] = slurp(j["path_file"].get<std::string>());
+    }
+    EXPECT_FALSE(paths[0].empty());
+    EXPECT_EQ(paths[0], paths[1]);
+}
+
 TEST(PlanCli, UnknownPlannerIsBadInput)
 {
     int status = 0;

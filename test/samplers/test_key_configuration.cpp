@@ -139,3 +139,41 @@ TEST(KeyConfigurationSampler, HonoursTheTerminationConditionAndGivesUp)
     EXPECT_EQ(sampler.attempts(), before);
     EXPECT_TRUE(sampler.sampleMany(5, ob::plannerAlwaysTerminatingCondition(), 10).empty());
 }
+
+TEST(KeyConfigurationSampler, AReferenceOrientationGivesTheLeastTurn)
+{
+    // Every other candidate takes, of the allowed orientations, the one nearest the reference: the nearest of
+    // the four symmetric targets, or for a free roll the roll that leaves the least rotation, found here by a
+    // fine scan of the roll.
+    peg_in_hole::World world;
+    auto si = pegWorld(world);
+    const Eigen::Quaterniond reference =
+        (Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()) * Eigen::AngleAxisd(2.2, Eigen::Vector3d::UnitZ()))
+            .normalized();
+    ss::GoalOrientationSpec cylinder;
+    cylinder.primary = {-Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
+    cylinder.symmetryOrder = 0;
+    for (const ss::GoalOrientationSpec &spec : {world.orientation(), cylinder})
+    {
+        ss::KeyConfigurationSampler sampler(si, {{0.05, 0.05, 0.25}, {0.0, 0.0, -1.0}, 0.02}, spec);
+        sampler.setLocalSeed(4);
+        sampler.setReferenceOrientation(reference);
+        ob::ScopedState<> s(si->getStateSpace());
+        ASSERT_TRUE(sampler.sample(s.get(), ob::plannerNonTerminatingCondition(), 1));
+        const Eigen::Quaterniond got = ss::se3Rotation(s.get());
+        EXPECT_LE(spec.angularError(got), 1e-9);
+        double best = M_PI;
+        if (spec.rollConstrained())
+            for (const auto &t : spec.targetRotations())
+                best = std::min(best, t.angularDistance(reference));
+        else
+            for (int k = 0; k < 20000; ++k)
+            {
+                const double roll = -M_PI + 2 * M_PI * k / 20000.0;
+                const Eigen::Quaterniond t = Eigen::AngleAxisd(roll, -Eigen::Vector3d::UnitZ()) * spec.targetRotations().front();
+                best = std::min(best, t.angularDistance(reference));
+            }
+        EXPECT_NEAR(got.angularDistance(reference), best, 1e-3) << "symmetry order " << spec.symmetryOrder;
+        EXPECT_LT(best, M_PI / 2);
+    }
+}
