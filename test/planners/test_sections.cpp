@@ -86,5 +86,9 @@ INSTANTIATE_TEST_SUITE_P(
         SectionCase{"dodecagon", "shape: regular, sides: 12, circumradius: 0.0155", "type: prism, sides: 12, circumradius: 0.015, length: 0.04"},
         SectionCase{"rectangle", "shape: rectangle, size: [0.0308, 0.0208]", "type: box, size: [0.03, 0.02, 0.04]"},
         SectionCase{"polygon", "shape: polygon, vertices: [[0.0, -0.0105], [0.021, -0.0105], [0.0105, 0.0155], [-0.0105, 0.0105]]",
+                    "type: polygon_prism, shape: polygon, vertices: [[0.0, -0.01], [0.02, -0.01], [0.01, 0.015], [-0.01, 0.01]], length: 0.04"},
+        // The same hole given by its vertices turned 0.5 rad and starting from another vertex: the goal roll comes
+        // from the outlines, not from the first vertex nor the rotation key alone.
+        SectionCase{"polygon_reordered", "shape: polygon, vertices: [[0.0234632, 0.0008533], [0.0017835, 0.0186365], [-0.0142486, 0.0041806], [0.0050340, -0.0092146]]",
                     "type: polygon_prism, shape: polygon, vertices: [[0.0, -0.01], [0.02, -0.01], [0.01, 0.015], [-0.01, 0.01]], length: 0.04"}),
     [](const auto &info) { return std::string(info.param.name); });
