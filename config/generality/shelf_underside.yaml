@@ -12,6 +12,7 @@ campaign:
   seed: 1
   planners:
     - {strategy: GTO}
+    - {name: GTO_no_corridor, strategy: GTO, params: {corridor: false}}   # the inner planner takes the steps out of sight
     - {strategy: GO}
     - {strategy: G, params: {inner_planner: RRT}}   # the paper's G: plain RRT (RRTConnect alone is below)
     - {strategy: GT}

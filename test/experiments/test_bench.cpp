@@ -83,10 +83,10 @@ TEST(Bench, TinyCampaignWritesEveryOutput)
     summary << in.rdbuf();
     EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| GTO \\| 2/2 \\|"))) << summary.str();
     // Why runs failed: G (plain RRTConnect on the whole workspace) runs out of its 1 s on the cuboid's 2 % hole;
-    // GTO solved both runs, with straight motions only (no inner-planner step).
-    EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| G \\| 0/2 \\|([^|]*\\|){5} 2 / 0 / 0 \\| 1\\.0 \\|")))
+    // GTO solved both runs, with straight motions only (no inner-planner step, no corridor).
+    EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| G \\| 0/2 \\|([^|]*\\|){5} 2 / 0 / 0 \\| 1\\.0 / 0\\.0 \\|")))
         << summary.str();
-    EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| GTO \\| 2/2 \\|([^|]*\\|){5} 0 / 0 / 0 \\| 0\\.0 \\|")))
+    EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| GTO \\| 2/2 \\|([^|]*\\|){5} 0 / 0 / 0 \\| 0\\.0 / 0\\.0 \\|")))
         << summary.str();
     EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| RRTConnect \\| 0/2 \\|([^|]*\\|){5} 2 / 0 / 0 \\| - \\|")))
         << summary.str();

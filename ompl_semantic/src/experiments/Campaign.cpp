@@ -896,6 +896,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                 int outOfTime = 0, outOfMemory = 0, stoppedEarly = 0;  ///< unsolved runs: reached the time limit / the memory limit / neither
                 double median = 0, q1 = 0, q3 = 0, samples = 0, checks = 0, length = 0, overshoot = std::nan("");
                 double innerSteps = std::nan("");  ///< median steps that ran the inner planner (strategies only)
+                double corridorSteps = std::nan("");  ///< median steps made along a corridor of free cells (strategies only)
                 double endToEnd = std::nan("");    ///< model + knowledge + median over runs of (query + solve)
                 std::string path;
             };
@@ -908,7 +909,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                 Stats s;
                 s.name = pr.name;
                 s.stock = pr.stock;
-                std::vector<double> t, samples, checks, length, inner, waited;
+                std::vector<double> t, samples, checks, length, inner, corridor, waited;
                 for (const auto &rec : pr.runs)
                 {
                     const auto run = rec.at("properties").get<ompl::tools::Benchmark::RunProperties>();
@@ -932,7 +933,11 @@ if len(set(c for c, _, _ in points)) >= 2:
                          : grown >= 0.95 * campaignMemory        ? s.outOfMemory
                                                                  : s.stoppedEarly) += 1;
                     if (!std::isnan(number(run, "inner planner steps INTEGER")))
+                    {
                         inner.push_back(number(run, "inner planner steps INTEGER"));
+                        const double c = number(run, "corridor steps INTEGER");
+                        corridor.push_back(std::isnan(c) ? 0.0 : c);
+                    }
                     // Overshoot: how far past the limit a run that reached it returned, solved or not.
                     if (const double over = number(run, "time REAL") - time; over >= 0.0)
                         s.overshoot = std::isnan(s.overshoot) ? over : std::max(s.overshoot, over);
@@ -954,7 +959,10 @@ if len(set(c for c, _, _ in points)) >= 2:
                 s.checks = median(checks);
                 s.length = median(length);
                 if (!inner.empty())
+                {
                     s.innerSteps = median(inner);
+                    s.corridorSteps = median(corridor);
+                }
                 stats.push_back(s);
                 e.planners.push_back(std::move(pe));
             }
@@ -993,7 +1001,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                      << (censored(*bestStock) ? "; a lower bound" : "") << ").\n\n";
             body << "| planner | solved | median time (s) | quartiles (s) | x oracle | speed-up over G | speed-up over "
                     "best stock "
-                    "| unsolved: out of time / out of memory / stopped early | median inner-planner steps "
+                    "| unsolved: out of time / out of memory / stopped early | median inner-planner / corridor steps "
                     "| median samples | median collision checks | median path length | max overshoot of the time limit (ms) "
                     "| median end to end (s) |\n"
                  << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -1001,7 +1009,7 @@ if len(set(c for c, _, _ in points)) >= 2:
                 body << "| " << s.name << " | " << s.solved << "/" << s.n << " | " << fixed(s.median, 3) << " | "
                      << fixed(s.q1, 3) << " - " << fixed(s.q3, 3) << " | " << fixed(s.median / oracleTime, 1) << " | "
                      << ratio(g, s) << " | " << ratio(bestStock, s) << " | " << s.outOfTime << " / " << s.outOfMemory << " / " << s.stoppedEarly
-                     << " | " << fixed(s.innerSteps, 1) << " | "
+                     << " | " << (std::isnan(s.innerSteps) ? std::string("-") : fixed(s.innerSteps, 1) + " / " + fixed(s.corridorSteps, 1)) << " | "
                      << fixed(s.samples, 0) << " | "
                      << fixed(s.checks, 0) << " | " << fixed(s.length, 3) << " | " << fixed(s.overshoot * 1e3, 1)
                      << " | " << fixed(s.endToEnd, 3) << " |\n";
