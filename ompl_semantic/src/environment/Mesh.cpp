@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <sys/stat.h>
@@ -345,10 +346,114 @@ namespace ompl_semantic
         return s;
     }
 
+    namespace
+    {
+        /** Orientation of c about the line a->b, 0 within a tolerance relative to the segment lengths. */
+        int orient(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c, double eps)
+        {
+            const double v = cross2(b - a, c - a);
+            return v > eps ? 1 : (v < -eps ? -1 : 0);
+        }
+
+        bool onSegment(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
+        {
+            return p.x() >= std::min(a.x(), b.x()) - 1e-15 && p.x() <= std::max(a.x(), b.x()) + 1e-15 &&
+                   p.y() >= std::min(a.y(), b.y()) - 1e-15 && p.y() <= std::max(a.y(), b.y()) + 1e-15;
+        }
+
+        /** True when the closed segments ab and cd share a point. */
+        bool segmentsMeet(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c,
+                          const Eigen::Vector2d &d, double eps)
+        {
+            const int o1 = orient(a, b, c, eps), o2 = orient(a, b, d, eps), o3 = orient(c, d, a, eps),
+                      o4 = orient(c, d, b, eps);
+            if (o1 * o2 < 0 && o3 * o4 < 0)
+                return true;
+            return (o1 == 0 && onSegment(a, b, c)) || (o2 == 0 && onSegment(a, b, d)) ||
+                   (o3 == 0 && onSegment(c, d, a)) || (o4 == 0 && onSegment(c, d, b));
+        }
+
+        /** The first pair of edges (i, j) of a closed polygon that cross or touch other than at their shared
+            vertex, or (-1, -1). Edge i runs from vertex i to vertex i + 1. O(n^2). */
+        std::pair<int, int> firstCrossing(const std::vector<Eigen::Vector2d> &v)
+        {
+            const int n = static_cast<int>(v.size());
+            double scale = 0.0;
+            for (const auto &p : v)
+                scale = std::max(scale, p.cwiseAbs().maxCoeff());
+            const double eps = 1e-12 * std::max(scale * scale, 1e-300);
+            for (int i = 0; i < n; ++i)
+            {
+                const Eigen::Vector2d &a = v[i], &b = v[(i + 1) % n];
+                for (int j = i + 1; j < n; ++j)
+                {
+                    const Eigen::Vector2d &c = v[j], &d = v[(j + 1) % n];
+                    const bool next = j == i + 1, prev = i == 0 && j == n - 1;
+                    if (next || prev)
+                    {
+                        // Neighbours share a vertex; they meet elsewhere only when they fold back on each other.
+                        const Eigen::Vector2d shared = next ? b : a;
+                        const Eigen::Vector2d e1 = (next ? a : b) - shared, e2 = (next ? d : c) - shared;
+                        if (std::abs(cross2(e1, e2)) <= eps && e1.dot(e2) > 0.0)
+                            return {i, j};
+                        continue;
+                    }
+                    if (segmentsMeet(a, b, c, d, eps))
+                        return {i, j};
+                }
+            }
+            return {-1, -1};
+        }
+
+        bool strictlyConvex(const std::vector<Eigen::Vector2d> &v)
+        {
+            const std::size_t n = v.size();
+            for (std::size_t i = 0; i < n; ++i)
+                if (cross2(v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]) <= 1e-15)
+                    return false;
+            return true;
+        }
+
+        double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
+        {
+            const Eigen::Vector2d e = b - a;
+            const double len2 = e.squaredNorm();
+            const double t = len2 > 0.0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+            return (a + t * e - p).norm();
+        }
+
+        /** Even-odd point-in-polygon test (crossing number). */
+        bool insidePolygon(const std::vector<Eigen::Vector2d> &v, const Eigen::Vector2d &p)
+        {
+            bool in = false;
+            const std::size_t n = v.size();
+            for (std::size_t i = 0, j = n - 1; i < n; j = i++)
+            {
+                const Eigen::Vector2d &a = v[i], &b = v[j];
+                if ((a.y() > p.y()) != (b.y() > p.y()) &&
+                    p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+                    in = !in;
+            }
+            return in;
+        }
+    }  // namespace
+
     Section2D Section2D::polygon(std::vector<Eigen::Vector2d> vertices)
     {
         if (vertices.size() < 3)
             throw std::invalid_argument("a polygon needs at least 3 vertices");
+        for (std::size_t i = 0; i < vertices.size(); ++i)
+            if (!vertices[i].allFinite())
+                throw std::invalid_argument("polygon vertex " + std::to_string(i + 1) + " is not finite");
+        const auto [e1, e2] = firstCrossing(vertices);
+        if (e1 >= 0)
+        {
+            const int n = static_cast<int>(vertices.size());
+            throw std::invalid_argument("the polygon is not simple: its edge from vertex " + std::to_string(e1 + 1) +
+                                        " to vertex " + std::to_string((e1 + 1) % n + 1) + " and its edge from vertex " +
+                                        std::to_string(e2 + 1) + " to vertex " + std::to_string((e2 + 1) % n + 1) +
+                                        " cross or touch (a section must be a simple polygon, convex or not)");
+        }
         double area2 = 0.0;
         for (std::size_t i = 0; i < vertices.size(); ++i)
             area2 += cross2(vertices[i], vertices[(i + 1) % vertices.size()]);
@@ -357,13 +462,6 @@ namespace ompl_semantic
         if (area2 < 0)
             std::reverse(vertices.begin(), vertices.end());
         const std::size_t n = vertices.size();
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const Eigen::Vector2d e1 = vertices[(i + 1) % n] - vertices[i];
-            const Eigen::Vector2d e2 = vertices[(i + 2) % n] - vertices[(i + 1) % n];
-            if (cross2(e1, e2) <= 1e-15)
-                throw std::invalid_argument("the polygon is not strictly convex at vertex " + std::to_string((i + 1) % n + 1));
-        }
         // Centre on the area centroid, so that the prism axis passes through it.
         Eigen::Vector2d c(0, 0);
         double a = 0.0;
@@ -379,6 +477,7 @@ namespace ompl_semantic
         s.sides = 1;
         for (auto &v : vertices)
             s.vertices.push_back(v - c);
+        s.convex = strictlyConvex(s.vertices);
         return s;
     }
 
@@ -420,7 +519,28 @@ namespace ompl_semantic
                 return std::abs(w - h) < 1e-12 ? 4 : 2;
             }
             case Kind::Polygon:
-                return 1;
+                break;
+        }
+        // Measured: a rotation that maps the outline onto itself maps vertices onto vertices, so its order
+        // divides the vertex count; the largest divisor that passes wins.
+        const int n = static_cast<int>(vertices.size());
+        const double tol = 1e-6 * circumradius();
+        for (int k = n; k >= 2; --k)
+        {
+            if (n % k != 0)
+                continue;
+            const Eigen::Rotation2Dd r(2.0 * M_PI / k);
+            bool same = true;
+            for (std::size_t i = 0; i < vertices.size() && same; ++i)
+            {
+                const Eigen::Vector2d q = r * vertices[i];
+                double d = std::numeric_limits<double>::infinity();
+                for (std::size_t j = 0; j < vertices.size(); ++j)
+                    d = std::min(d, segmentDistance(vertices[j], vertices[(j + 1) % vertices.size()], q));
+                same = d <= tol;
+            }
+            if (same)
+                return k;
         }
         return 1;
     }
@@ -437,6 +557,31 @@ namespace ompl_semantic
     {
         double best = std::numeric_limits<double>::infinity();
         const std::size_t n = vertices.size();
+        if (!convex)
+        {
+            // The thinnest part: from each edge's midpoint along its inward normal to the first other edge.
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const Eigen::Vector2d a = vertices[i], e = vertices[(i + 1) % n] - a;
+                const double len = e.norm();
+                if (len <= 0.0)
+                    continue;
+                const Eigen::Vector2d m = a + 0.5 * e, d = Eigen::Vector2d(-e.y(), e.x()) / len;
+                for (std::size_t j = 0; j < n; ++j)
+                {
+                    if (j == i)
+                        continue;
+                    const Eigen::Vector2d c = vertices[j], f = vertices[(j + 1) % n] - c;
+                    const double den = cross2(d, f);
+                    if (std::abs(den) < 1e-300)
+                        continue;
+                    const double t = cross2(c - m, f) / den, u = cross2(c - m, d) / den;
+                    if (t > 1e-12 * len && u >= 0.0 && u <= 1.0)
+                        best = std::min(best, t);
+                }
+            }
+            return best;
+        }
         for (std::size_t i = 0; i < n; ++i)
         {
             const Eigen::Vector2d e = (vertices[(i + 1) % n] - vertices[i]).normalized();
@@ -463,6 +608,13 @@ namespace ompl_semantic
     double Section2D::signedDistance(const Eigen::Vector2d &p) const
     {
         const std::size_t n = vertices.size();
+        if (!convex)
+        {
+            double d = std::numeric_limits<double>::infinity();
+            for (std::size_t i = 0; i < n; ++i)
+                d = std::min(d, segmentDistance(vertices[i], vertices[(i + 1) % n], p));
+            return insidePolygon(vertices, p) ? d : -d;
+        }
         bool inside = true;
         double inner = std::numeric_limits<double>::infinity();
         double outer = std::numeric_limits<double>::infinity();
@@ -490,8 +642,112 @@ namespace ompl_semantic
         return s;
     }
 
+    namespace
+    {
+        /** The smallest gap between the outlines of \a in placed inside \a outer (as given, no roll), negative when
+            it does not lie inside: then minus the deepest reach of one outline across the other, or minus a
+            tenth of a micrometre when only their edges cross. Exact for simple polygons, convex or not: two
+            outlines that do not cross are nearest at a vertex of one of them. */
+        double generalGap(const std::vector<Eigen::Vector2d> &in, const Section2D &inSection, const Section2D &outer)
+        {
+            double g = std::numeric_limits<double>::infinity();
+            for (const auto &v : in)
+                g = std::min(g, outer.signedDistance(v));
+            for (const auto &v : outer.vertices)
+                g = std::min(g, -inSection.signedDistance(v));
+            if (g <= 0.0)
+                return g;
+            const std::size_t n = in.size(), m = outer.vertices.size();
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t j = 0; j < m; ++j)
+                    if (segmentsMeet(in[i], in[(i + 1) % n], outer.vertices[j], outer.vertices[(j + 1) % m], 0.0))
+                        return -1e-7;
+            return g;
+        }
+
+        double generalClearance(const Section2D &inner, const Section2D &outer, double period, double *bestAngle)
+        {
+            auto gap = [&](double angle) {
+                const Section2D in = inner.rotated(angle);
+                return generalGap(in.vertices, in, outer);
+            };
+            auto wrapAngle = [&](double a) {
+                a = std::fmod(a, period);
+                return a < 0.0 ? a + period : a;
+            };
+            // Candidates: a fine scan, and the rolls that make an edge of inner parallel to one of outer.
+            const int steps = 7200;
+            std::vector<double> candidates;
+            for (int i = 0; i < steps; ++i)
+                candidates.push_back(period * i / steps);
+            auto edgeAngle = [](const std::vector<Eigen::Vector2d> &v, std::size_t i) {
+                const Eigen::Vector2d e = v[(i + 1) % v.size()] - v[i];
+                return std::atan2(e.y(), e.x());
+            };
+            if (inner.vertices.size() * outer.vertices.size() <= 20000)
+                for (std::size_t i = 0; i < inner.vertices.size(); ++i)
+                    for (std::size_t j = 0; j < outer.vertices.size(); ++j)
+                        candidates.push_back(wrapAngle(edgeAngle(outer.vertices, j) - edgeAngle(inner.vertices, i)));
+            std::sort(candidates.begin(), candidates.end());
+            std::vector<std::pair<double, double>> scored;  // (gap, angle)
+            scored.reserve(candidates.size());
+            for (double a : candidates)
+                scored.emplace_back(gap(a), a);
+            // Local maxima of the sampled gap (circular), best first.
+            std::vector<std::pair<double, std::size_t>> maxima;
+            const std::size_t c = scored.size();
+            for (std::size_t k = 0; k < c; ++k)
+            {
+                const double prev = scored[(k + c - 1) % c].first, next = scored[(k + 1) % c].first;
+                if (scored[k].first >= prev && scored[k].first >= next)
+                    maxima.emplace_back(scored[k].first, k);
+            }
+            std::sort(maxima.begin(), maxima.end(), [](const auto &x, const auto &y) { return x.first > y.first; });
+            double best = -std::numeric_limits<double>::infinity(), angle = 0.0;
+            for (const auto &s : scored)
+                if (s.first > best)
+                {
+                    best = s.first;
+                    angle = s.second;
+                }
+            const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
+            for (std::size_t r = 0; r < std::min<std::size_t>(16, maxima.size()); ++r)
+            {
+                const std::size_t k = maxima[r].second;
+                double lo = scored[(k + c - 1) % c].second, hi = scored[(k + 1) % c].second;
+                if (k == 0)
+                    lo -= period;
+                if (k + 1 == c)
+                    hi += period;
+                while (hi - lo > 1e-9)
+                {
+                    const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
+                    if (gap(m1) > gap(m2))
+                        hi = m2;
+                    else
+                        lo = m1;
+                }
+                const double refined = 0.5 * (lo + hi);
+                const double g = gap(refined);
+                if (g > best)
+                {
+                    best = g;
+                    angle = wrapAngle(refined);
+                }
+            }
+            if (bestAngle)
+                *bestAngle = angle;
+            return best;
+        }
+    }  // namespace
+
     double sectionClearance(const Section2D &inner, const Section2D &outer, double *bestAngle)
     {
+        if (!inner.convex || !outer.convex)
+        {
+            const int order = inner.symmetryOrder();
+            return generalClearance(inner, outer, order == 0 ? 2.0 * M_PI : 2.0 * M_PI / order, bestAngle);
+        }
         auto gap = [&](double angle) {
             const Section2D in = inner.rotated(angle);
             double g = std::numeric_limits<double>::infinity();
@@ -702,8 +958,71 @@ namespace ompl_semantic
             }
         }
 
+        /** Ear-clipping triangulation of a simple counter-clockwise polygon (indices into \a ring). */
+        std::vector<std::array<int, 3>> earClip(const std::vector<Eigen::Vector2d> &ring)
+        {
+            std::vector<std::array<int, 3>> out;
+            std::vector<int> idx(ring.size());
+            for (std::size_t i = 0; i < ring.size(); ++i)
+                idx[i] = static_cast<int>(i);
+            auto turn = [&](int a, int b, int c) { return cross2(ring[b] - ring[a], ring[c] - ring[a]); };
+            while (idx.size() > 3)
+            {
+                const std::size_t m = idx.size();
+                bool clipped = false;
+                for (std::size_t k = 0; k < m && !clipped; ++k)
+                {
+                    const int a = idx[(k + m - 1) % m], b = idx[k], c = idx[(k + 1) % m];
+                    // Relative tolerances: a corner between collinear edges (rounding noise of the centring) is no
+                    // ear, and a vertex on the ear's diagonal blocks it.
+                    const double eps = 1e-12 * (ring[b] - ring[a]).squaredNorm() + 1e-12 * (ring[c] - ring[b]).squaredNorm();
+                    if (turn(a, b, c) <= eps)
+                        continue;
+                    bool empty = true;
+                    for (int q : idx)
+                        if (q != a && q != b && q != c && turn(a, b, q) >= -eps && turn(b, c, q) >= -eps &&
+                            turn(c, a, q) >= -eps)
+                        {
+                            empty = false;
+                            break;
+                        }
+                    if (!empty)
+                        continue;
+                    out.push_back({a, b, c});
+                    idx.erase(idx.begin() + static_cast<long>(k));
+                    clipped = true;
+                }
+                if (!clipped)
+                    throw std::invalid_argument("cannot triangulate the section: it is not a simple polygon");
+            }
+            out.push_back({idx[0], idx[1], idx[2]});
+            return out;
+        }
+
         void polygonCap(TriangleMesh &m, const std::vector<Eigen::Vector2d> &ring, double z, bool up)
         {
+            // A reflex corner needs the ear clipping; a convex ring keeps its fan about the vertex mean.
+            bool reflex = false;
+            for (std::size_t i = 0; i < ring.size() && !reflex; ++i)
+            {
+                const Eigen::Vector2d e1 = ring[(i + 1) % ring.size()] - ring[i];
+                const Eigen::Vector2d e2 = ring[(i + 2) % ring.size()] - ring[(i + 1) % ring.size()];
+                reflex = cross2(e1, e2) < -1e-9 * e1.norm() * e2.norm();
+            }
+            if (reflex)
+            {
+                for (const auto &t : earClip(ring))
+                {
+                    int i[3];
+                    for (int k = 0; k < 3; ++k)
+                        i[k] = addVertex(m, {ring[t[k]].x(), ring[t[k]].y(), z});
+                    if (up)
+                        m.triangles.push_back({i[0], i[1], i[2]});
+                    else
+                        m.triangles.push_back({i[0], i[2], i[1]});
+                }
+                return;
+            }
             Eigen::Vector2d c(0, 0);
             for (const auto &v : ring)
                 c += v;
@@ -769,6 +1088,10 @@ namespace ompl_semantic
         TriangleMesh m;
         for (const auto &h : holes)
         {
+            if (!h.section.convex)
+                throw std::invalid_argument("hole '" + h.name + "': a block's holes must be convex (the top face around "
+                                            "a non-convex hole is not generated); model the part as a mesh and use "
+                                            "'holes: detect'");
             std::vector<Eigen::Vector2d> ring;
             for (const auto &v : h.section.vertices)
             {

@@ -166,12 +166,19 @@ namespace ompl_semantic
                 }
                 for (const auto &h : found)
                 {
-                    if (h.section.kind == features::SectionFit::Kind::NonConvex)
+                    Section2D section;
+                    try
                     {
-                        b.featureNotes.push_back(h.describe() + " (non-convex: not a place, the model's sections are convex)");
+                        section = h.section.toSection2D();
+                    }
+                    catch (const std::invalid_argument &e)
+                    {
+                        b.featureNotes.push_back(h.describe() + " (not a place: " + e.what() + ")");
                         continue;
                     }
-                    HoleInfo info = meshHoleInfo(h.name, h.section.toSection2D(), h.section.rotation, h.frame, h.depth, h.through);
+                    // A non-convex section keeps its outline as measured in the hole frame: its symmetric vector is
+                    // the frame's x axis (rotation 0), and the fit's roll is measured from there.
+                    HoleInfo info = meshHoleInfo(h.name, section, h.section.rotation, h.frame, h.depth, h.through);
                     info.detected = true;
                     info.summary = h.describe();
                     b.holes.push_back(info);
@@ -285,14 +292,32 @@ namespace ompl_semantic
             // The environment model's sections lie in the body's xy plane, centred on its z axis.
             const bool alongZ = std::abs(std::abs(peg.axis.z()) - 1.0) < 1e-9;
             const bool centred = peg.origin.head<2>().norm() <= features::FeatureTolerances().length(peg.section.radius);
-            if (peg.section.kind != features::SectionFit::Kind::NonConvex && alongZ && centred)
+            if (alongZ && centred && peg.section.kind == features::SectionFit::Kind::NonConvex)
+            {
+                // A polygon outline, in the section frame's xy: expressed in the body's xy plane (the frame may be
+                // turned about z, or flipped when the axis is -z), so that the section lies as the mesh does.
+                std::vector<Eigen::Vector2d> outline;
+                for (const auto &v : peg.section.outline)
+                    outline.push_back((peg.sectionFrame.linear() * Eigen::Vector3d(v.x(), v.y(), 0.0)).head<2>());
+                try
+                {
+                    b.section = Section2D::polygon(outline);
+                    b.sectionRotation = 0.0;
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    b.featureNotes.push_back("inferred section " + peg.section.describe() + ": " + e.what() +
+                                             ": no clearance is computed for it");
+                }
+            }
+            else if (alongZ && centred)
             {
                 b.section = peg.section.toSection2D();
                 b.sectionRotation = peg.section.rotation;
             }
             else
                 b.featureNotes.push_back("inferred section " + peg.section.describe() +
-                                         " is not centred on the body's z axis (or not convex): no clearance is computed for it");
+                                         " is not centred on the body's z axis: no clearance is computed for it");
             char buf[256];
             std::snprintf(buf, sizeof buf, "inferred peg: axis (%.4g, %.4g, %.4g), pointing (%.4g, %.4g, %.4g), length %s, ",
                           peg.axis.x() + 0.0, peg.axis.y() + 0.0, peg.axis.z() + 0.0, peg.pointingDirection.x() + 0.0,
@@ -372,6 +397,11 @@ namespace ompl_semantic
                         if (sec.has("rotation"))
                             info.rotation = sec.number("rotation");
                         info.cut.section = readSection(sec, sec.what());
+                        if (!info.cut.section.convex)
+                            sec.fail(sec.node(), "hole '" + info.cut.name + "': a block's holes must be convex (the block "
+                                                 "generator does not build the top face around a non-convex hole); "
+                                                 "model the part as a mesh with 'holes: detect', or declare the hole "
+                                                 "on a mesh");
                         if (info.cut.section.kind != Section2D::Kind::Regular && info.rotation != 0.0)
                             info.cut.section = info.cut.section.rotated(info.rotation);
                         sec.finish();

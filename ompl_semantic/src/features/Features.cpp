@@ -142,6 +142,20 @@ namespace ompl_semantic
                 return true;
             }
 
+            /** As segmentEnters, for a non-convex section: the segment is sampled (at most 257 points, ends included),
+                so material reaching into the section by less than delta plus 1/256 of the segment's length between
+                two samples can be missed. */
+            bool segmentEntersNonConvex(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Section2D &sec,
+                                        double delta)
+            {
+                const double len = (b - a).norm();
+                const int n = static_cast<int>(std::clamp(std::ceil(len / std::max(delta, 1e-12)), 1.0, 256.0));
+                for (int i = 0; i <= n; ++i)
+                    if (sec.signedDistance(a + (b - a) * (static_cast<double>(i) / n)) > delta)
+                        return true;
+                return false;
+            }
+
             /** The innermost loop of \a s containing \a p: -1 if none. */
             int innermost(const Slice &s, const Eigen::Vector2d &p)
             {
@@ -396,7 +410,8 @@ namespace ompl_semantic
                 {
                     const Loop2D &l = s.loops[li];
                     for (std::size_t k = 0; k < l.size(); ++k)
-                        if (segmentEnters(l[k], l[(k + 1) % l.size()], sec.vertices, delta))
+                        if (sec.convex ? segmentEnters(l[k], l[(k + 1) % l.size()], sec.vertices, delta)
+                                       : segmentEntersNonConvex(l[k], l[(k + 1) % l.size()], sec, delta))
                         {
                             // how far the material reaches into the section (at the segment's deepest end)
                             const double reach = std::max({0.0, sec.signedDistance(l[k]), sec.signedDistance(l[(k + 1) % l.size()])});

@@ -316,12 +316,11 @@ namespace ompl_semantic
                 case Kind::Rectangle:
                     return Section2D::rectangle(size.x(), size.y()).rotated(rotation);
                 case Kind::Convex:
-                    return Section2D::polygon(outline);
                 case Kind::NonConvex:
                     break;
             }
-            throw std::invalid_argument("a non-convex section (" + describe() +
-                                        ") has no convex Section2D; the environment model needs convex sections");
+            // The outline is relative to the area centroid already: polygon() keeps it where it is.
+            return Section2D::polygon(outline);
         }
 
         SectionFit SectionFit::transformed(double angle, bool mirror) const

@@ -54,8 +54,9 @@ namespace ompl_semantic
             std::string kindName() const;
             /** \brief One line for users, in millimetres and degrees: "circle d=8.100 mm (64 facets)". */
             std::string describe() const;
-            /** \brief The section as the environment model's Section2D, centred, in the same orientation.
-                \throws std::invalid_argument for a non-convex section (the environment model's sections are convex). */
+            /** \brief The section as the environment model's Section2D, centred, in the same orientation (a convex or
+                non-convex polygon: its outline as is).
+                \throws std::invalid_argument if the outline is not a simple polygon. */
             Section2D toSection2D() const;
             /** \brief The section expressed in coordinates rotated by \a angle and mirrored in y when \a mirror (as when
                 its frame is turned upside down). */

@@ -1,4 +1,4 @@
-# corpus case: a non-convex polygon section
+# corpus case: a self-intersecting polygon section (a bow tie); a simple non-convex one is accepted
 name: corpus
 units: metres
 workspace: {min: [-0.2, -0.2, 0.0], max: [0.2, 0.2, 0.3]}
@@ -15,7 +15,7 @@ bodies:
   - name: peg
     class: Peg
     mobility: movable
-    geometry: {type: polygon_prism, shape: polygon, vertices: [[0, 0], [0.02, 0.01], [0, 0.02], [0.005, 0.01]], length: 0.04}
+    geometry: {type: polygon_prism, shape: polygon, vertices: [[0, 0], [0.02, 0.02], [0.02, 0], [0, 0.02]], length: 0.04}
     pose: {position: [0.1, 0.1, 0.15]}
 places:
   - {name: P2, hole: {body: block, hole: h1}}
