@@ -136,6 +136,12 @@ namespace ompl_semantic::cli
                 jp["hole"] = p.hole;
                 jp["region_volume"] = p.regionVolume();
                 jp["opening_direction"] = vec(p.openingDirection());
+                if (p.section)
+                    jp["section"] = {{"kind", p.section->convex ? "convex" : "non_convex"},
+                                     {"vertices", p.section->vertices.size()},
+                                     {"symmetry_order", p.section->symmetryOrder()},
+                                     {"min_width", p.section->minWidth()},
+                                     {"circumradius", p.section->circumradius()}};
             }
             j["places"].push_back(jp);
         }
@@ -205,6 +211,12 @@ namespace ompl_semantic::cli
                         fs.placeCells(static_cast<int>(i)).size(), fs.placeVolume(static_cast<int>(i)),
                         complexityOf(p).c_str(), p.shape.empty() ? "" : "  shape ",
                         p.shape.c_str());
+            // A non-convex section says what it is: the shape name alone (polygon_prism) does not.
+            if (p.kind == Place::Kind::Hole && p.section && !p.section->convex)
+                std::printf("         section non-convex polygon, %zu vertices, symmetry order %d, width %.4f mm, "
+                            "circumradius %.4f mm\n",
+                            p.section->vertices.size(), p.section->symmetryOrder(), 1e3 * p.section->minWidth(),
+                            1e3 * p.section->circumradius());
         }
         std::cout << "\nborders (" << fs.borders().size() << ")\n";
         for (const auto &b : fs.borders())
