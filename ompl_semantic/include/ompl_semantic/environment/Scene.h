@@ -55,8 +55,8 @@ namespace ompl_semantic
         double length = 0.0;
         double sectionRotation = 0.0;
         std::vector<HoleInfo> holes;  ///< a block's holes, a mesh's declared or detected holes
-        /** \brief Features found in the mesh that the model cannot use (non-convex hole sections), and how the
-            body's elements were inferred; listed by `check`. */
+        /** \brief Features found in the mesh that the model cannot use (a hole whose outline is not a simple
+            polygon), and how the body's elements were inferred; listed by `check`. */
         std::vector<std::string> featureNotes;
         bool inferredElements = false;  ///< elements and shape inferred from the mesh (no `elements` given)
         std::string geometryType;    ///< box, cylinder, prism, polygon_prism, tipped_cylinder, block, mesh
