@@ -170,3 +170,70 @@ TEST(NonConvexScene, APegThatFitsNoHoleIsALocatedDenialNamingEveryHoleTried)
         EXPECT_NE(m.find("hole P_U of socket rejected (too_small)"), std::string::npos) << m;
     }
 }
+
+namespace
+{
+    /** The socket with its cross hole declared instead of detected, and a cross peg declared as a polygon_prism
+        (arms \a pegHalfWidth x 2, reaching \a pegReach). */
+    std::string declaredScene(double holeHalfWidth, double pegHalfWidth, double pegReach)
+    {
+        auto cross = [](double w, double s) {
+            std::ostringstream o;
+            o << "[[" << w << ", " << -w << "], [" << s << ", " << -w << "], [" << s << ", " << w << "], [" << w << ", " << w
+              << "], [" << w << ", " << s << "], [" << -w << ", " << s << "], [" << -w << ", " << w << "], [" << -s << ", " << w
+              << "], [" << -s << ", " << -w << "], [" << -w << ", " << -w << "], [" << -w << ", " << -s << "], [" << w << ", "
+              << -s << "]]";
+            return o.str();
+        };
+        std::ostringstream s;
+        s << "name: declared_cross\nunits: metres\nworkspace: {min: [-0.15, -0.12, 0.0], max: [0.15, 0.12, 0.2]}\n"
+          << "free_space: {octree_depth: 6}\nbodies:\n"
+          << "  - name: socket\n    class: Container\n    mobility: fixed\n"
+          << "    geometry:\n      type: mesh\n      file: " << kDir << "/socket.obj\n"
+          << "      holes:\n        - {name: cross, at: [-0.04, 0, 0.03], direction: [0, 0, -1], depth: 0.02, section: "
+          << "{shape: polygon, vertices: " << cross(holeHalfWidth, holeHalfWidth + 0.006) << "}}\n"
+          << "  - name: peg\n    class: Peg\n    mobility: movable\n"
+          << "    geometry: {type: polygon_prism, shape: polygon, vertices: " << cross(pegHalfWidth, pegReach)
+          << ", length: 0.04}\n"
+          << "    pose: {position: [0.0, -0.07, 0.08]}\n"
+          << "places:\n  - {name: P_CROSS, hole: {body: socket, hole: cross}}\n";
+        return s.str();
+    }
+}  // namespace
+
+TEST(NonConvexScene, DeclaredNonConvexHoleAndPolygonPrismPegFitAsDetectedOnes)
+{
+    // The hole as designed (arms 6.4 mm, 18.4 mm across), the peg 0.2 mm smaller on each side.
+    ompl_semantic_test::ScratchDir dir;
+    const Environment env(loadScene(dir.write("scene.yaml", declaredScene(0.0032, 0.003, 0.009))));
+    const RigidBody *peg = env.scene().body("peg");
+    ASSERT_TRUE(peg->section);
+    EXPECT_FALSE(peg->section->convex);
+    EXPECT_EQ(peg->shape, "polygon_prism");
+    EXPECT_EQ(peg->section->symmetryOrder(), 4);
+    EXPECT_EQ(convexPieces(*peg).kind, ConvexPieces::Kind::Prisms);
+    const Clearance *c = env.clearance("peg", "P_CROSS");
+    ASSERT_NE(c, nullptr);
+    EXPECT_TRUE(c->sameShape);
+    EXPECT_NEAR(c->section, kGap, 1e-7);
+    EXPECT_NEAR(c->measured, c->section, 0.05 * c->section + 2e-6);
+}
+
+TEST(NonConvexScene, ADeclaredNonConvexHoleLargerThanTheMeshIsRefused)
+{
+    // Arms of 7.0 mm where the mesh has 6.4 mm: the walls reach 0.3 mm into the declared section.
+    ompl_semantic_test::ScratchDir dir;
+    const std::string path = dir.write("scene.yaml", declaredScene(0.0035, 0.003, 0.009));
+    try
+    {
+        loadScene(path);
+        FAIL() << "an oversized declared cross hole was accepted";
+    }
+    catch (const InputError &e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("scene.yaml:13:"), std::string::npos) << m;
+        EXPECT_NE(m.find("hole 'cross'"), std::string::npos) << m;
+        EXPECT_NE(m.find("into the declared section"), std::string::npos) << m;
+    }
+}
