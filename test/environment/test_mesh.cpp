@@ -210,10 +210,12 @@ TEST(ParametricSolidErrors, BadSections)
     EXPECT_THROW(Section2D::rectangle(1.0, -1.0), std::invalid_argument);
     EXPECT_THROW(Section2D::polygon({{0, 0}, {1, 0}}), std::invalid_argument);
     EXPECT_THROW(Section2D::polygon({{0, 0}, {1, 0}, {2, 0}}), std::invalid_argument);  // zero area
-    // Not convex (an arrow head).
-    EXPECT_THROW(Section2D::polygon({{0, 0}, {2, 1}, {0, 2}, {0.5, 1}}), std::invalid_argument);
-    // Collinear vertex: not strictly convex.
-    EXPECT_THROW(Section2D::polygon({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}), std::invalid_argument);
+    // Not simple (a bow tie); a simple non-convex polygon (an arrow head) and a collinear vertex are accepted
+    // since issue 11, the latter handled by the general (non-convex) algorithms.
+    EXPECT_THROW(Section2D::polygon({{0, 0}, {2, 2}, {2, 0}, {0, 2}}), std::invalid_argument);
+    EXPECT_FALSE(Section2D::polygon({{0, 0}, {2, 1}, {0, 2}, {0.5, 1}}).convex);
+    EXPECT_FALSE(Section2D::polygon({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}).convex);
+    EXPECT_TRUE(Section2D::polygon({{0, 0}, {2, 0}, {2, 2}, {0, 2}}).convex);
 }
 
 TEST(ParametricSolidErrors, BadSolids)

@@ -181,7 +181,11 @@ TEST(SectionFit, ConvexAndNonConvexPolygons)
     const SectionFit fc = classifySection(cross);
     EXPECT_EQ(fc.kind, SectionFit::Kind::NonConvex);
     EXPECT_EQ(fc.symmetryOrder(), 4);
-    EXPECT_THROW(fc.toSection2D(), std::invalid_argument);
+    // Since issue 11 a non-convex fit is a Section2D too: its outline, centred, with its measured symmetry.
+    const Section2D sc = fc.toSection2D();
+    EXPECT_FALSE(sc.convex);
+    EXPECT_EQ(sc.symmetryOrder(), 4);
+    EXPECT_NEAR(sc.area(), 5 * (2 * a) * (2 * a), 1e-12);
     const Loop2D u = {{-0.01, -0.01}, {0.01, -0.01}, {0.01, 0.01}, {0.005, 0.01}, {0.005, -0.005}, {-0.005, -0.005}, {-0.005, 0.01}, {-0.01, 0.01}};
     const SectionFit fu = classifySection(u);
     EXPECT_EQ(fu.kind, SectionFit::Kind::NonConvex);
