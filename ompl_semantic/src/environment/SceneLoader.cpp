@@ -398,7 +398,7 @@ namespace ompl_semantic
                             info.rotation = sec.number("rotation");
                         info.cut.section = readSection(sec, sec.what());
                         if (!info.cut.section.convex)
-                            sec.fail(sec.node(), "hole '" + info.cut.name + "': a block's holes must be convex (the block "
+                            sec.fail(sec.node(), "a block's holes must be convex (the block "
                                                  "generator does not build the top face around a non-convex hole); "
                                                  "model the part as a mesh with 'holes: detect', or declare the hole "
                                                  "on a mesh");
