@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generates the meshes of scenes/generality/nonconvex_sections (issue 11): a socket block with three
-non-convex blind holes on its top face (a plus-shaped cross, a key hole, a U) and the three pegs that fit
-them, as Wavefront OBJ in metres. Standard library only. Run from anywhere:
+non-convex blind holes (a plus-shaped cross and a key hole on its top face, a U on its +x side face) and the
+three pegs that fit them, as Wavefront OBJ in metres. Standard library only. Run from anywhere:
 
     python3 scripts/make_nonconvex_parts.py [out_dir]
 
@@ -109,18 +109,22 @@ class Mesh:
     def tri(self, a, b, c):
         self.f.append((self.vid(a), self.vid(b), self.vid(c)))
 
-    def polygon(self, poly, z, up):
+    def polygon(self, poly, z, up, frame=None):
+        """The counter-clockwise polygon at height z of the local frame (u, v, w) -> frame(u, v, w) (identity when
+        None; a right-handed frame, so that up means +w)."""
+        f = frame or (lambda u, v, w: (u, v, w))
         for a, b, c in ear_clip(poly):
-            pa, pb, pc = [(poly[i][0], poly[i][1], z) for i in (a, b, c)]
+            pa, pb, pc = [f(poly[i][0], poly[i][1], z) for i in (a, b, c)]
             if up:
                 self.tri(pa, pb, pc)
             else:
                 self.tri(pa, pc, pb)
 
-    def walls(self, ring, z0, z1, outward):
+    def walls(self, ring, z0, z1, outward, frame=None):
+        f = frame or (lambda u, v, w: (u, v, w))
         for i in range(len(ring)):
             a, b = ring[i], ring[(i + 1) % len(ring)]
-            a0, b0, a1, b1 = (a[0], a[1], z0), (b[0], b[1], z0), (a[0], a[1], z1), (b[0], b[1], z1)
+            a0, b0, a1, b1 = f(a[0], a[1], z0), f(b[0], b[1], z0), f(a[0], a[1], z1), f(b[0], b[1], z1)
             if outward:
                 self.tri(a0, b0, b1)
                 self.tri(a0, b1, a1)
@@ -165,7 +169,7 @@ def with_cut_points(hole, cx):
     return out
 
 
-def tile_faces(m, x0, x1, y0, y1, hole, z):
+def tile_faces(m, x0, x1, y0, y1, hole, z, frame=None):
     """Top face of the tile [x0, x1] x [y0, y1] around the counter-clockwise hole (from with_cut_points), as two
     simple polygons split by the vertical line x = cx through the tile's centre."""
     cx = 0.5 * (x0 + x1)
@@ -191,34 +195,44 @@ def tile_faces(m, x0, x1, y0, y1, hole, z):
     for poly in (right, left):
         if area(poly) <= 0:
             raise ValueError("tile polygon is clockwise")
-        m.polygon(poly, z, True)
+        m.polygon(poly, z, True, frame)
     return [(x0, y0), (cx, y0), (x1, y0)], [(x1, y1), (cx, y1), (x0, y1)]
 
 
-def socket(holes, size, depth):
-    """A box of size (mm) on z in [0, size z], holes (mm, counter-clockwise, already placed) opening on +z,
-    each in its own tile of equal width along x."""
+def socket(top_holes, side_hole, size, depth):
+    """A box of size (mm) on z in [0, size z] with blind holes of the given depth (mm): top_holes (counter-clockwise,
+    mm, already placed; None for a tile without a hole) open on +z, each in its own tile of equal width along x;
+    side_hole (counter-clockwise in the (y, z) coordinates of the +x face, mm, placed) opens on +x."""
     sx, sy, sz = size
     m = Mesh()
     top, bottom = sz * MM, 0.0
-    tile = sx / len(holes)
+    X0, X1, Y0, Y1 = -sx / 2 * MM, sx / 2 * MM, -sy / 2 * MM, sy / 2 * MM
+    tile = sx / len(top_holes)
     south, north = [], []
-    for k, hole in enumerate(holes):
-        x0, x1 = -sx / 2 + k * tile, -sx / 2 + (k + 1) * tile
-        cx = 0.5 * (x0 + x1) * MM
-        h = with_cut_points([(x * MM, y * MM) for x, y in hole], cx)
-        s, n = tile_faces(m, x0 * MM, x1 * MM, -sy / 2 * MM, sy / 2 * MM, h, top)
+    for k, hole in enumerate(top_holes):
+        x0, x1 = (-sx / 2 + k * tile) * MM, (-sx / 2 + (k + 1) * tile) * MM
+        cx = 0.5 * (x0 + x1)
+        last = k == len(top_holes) - 1
+        if hole is None:
+            # A plain tile; the last one also carries the +x face's cut point (X1, 0) on its right edge.
+            poly = [(x0, Y0), (cx, Y0), (x1, Y0)] + ([(x1, 0.0)] if last and side_hole else []) + [(x1, Y1), (cx, Y1), (x0, Y1)]
+            m.polygon(poly, top, True)
+            s, n = [(x0, Y0), (cx, Y0), (x1, Y0)], [(x1, Y1), (cx, Y1), (x0, Y1)]
+        else:
+            if last and side_hole:
+                raise ValueError("the last top tile must be plain when the +x face has a hole")
+            h = with_cut_points([(x * MM, y * MM) for x, y in hole], cx)
+            s, n = tile_faces(m, x0, x1, Y0, Y1, h, top)
+            floor = top - depth * MM
+            m.walls(h, floor, top, False)
+            m.polygon(h, floor, True)
         south += s if not south else s[1:]
         north = n + north[1:] if north else n
-        floor = top - depth * MM
-        m.walls(h, floor, top, False)
-        m.polygon(h, floor, True)
     # Bottom and sides: each side wall fans from a bottom corner to the top edge's points (the cut and tile
     # points), so that it shares every top-face edge.
-    X0, X1, Y0, Y1 = -sx / 2 * MM, sx / 2 * MM, -sy / 2 * MM, sy / 2 * MM
-    m.polygon([(X0, Y0), (X1, Y0), (X1, Y1), (X0, Y1)], bottom, False)  # faces -z
+    bottom_ring = [(X0, Y0), (X1, Y0)] + ([(X1, 0.0)] if side_hole else []) + [(X1, Y1), (X0, Y1)]
+    m.polygon(bottom_ring, bottom, False)  # faces -z
 
-    # South side (y = Y0), seen from -y: left to right along +x is counter-clockwise with the bottom below.
     def wall(points, b0, b1, outward_normal):
         p = [(x, y, top) for x, y in points]
         tris = [(b0, p[i], p[i + 1]) for i in range(len(p) - 1)] + [(b0, p[-1], b1)]
@@ -233,8 +247,16 @@ def socket(holes, size, depth):
 
     wall(south, (X0, Y0, bottom), (X1, Y0, bottom), (0, -1, 0))
     wall(north, (X1, Y1, bottom), (X0, Y1, bottom), (0, 1, 0))
-    wall([(X1, Y0), (X1, Y1)], (X1, Y0, bottom), (X1, Y1, bottom), (1, 0, 0))
     wall([(X0, Y1), (X0, Y0)], (X0, Y1, bottom), (X0, Y0, bottom), (-1, 0, 0))
+    if side_hole:
+        # The +x face in its own frame (u, v, w) = (y, z, x - X1): right-handed, w out of the part.
+        frame = lambda u, v, w: (X1 + w, u, v)
+        h = with_cut_points([(u * MM, v * MM) for u, v in side_hole], 0.0)
+        tile_faces(m, Y0, Y1, bottom, top, h, 0.0, frame)
+        m.walls(h, -depth * MM, 0.0, False, frame)
+        m.polygon(h, -depth * MM, True, frame)
+    else:
+        wall([(X1, Y0), (X1, Y1)], (X1, Y0, bottom), (X1, Y1, bottom), (1, 0, 0))
     return m
 
 
@@ -273,20 +295,22 @@ def main():
         u_shape(6.8 + gap, 2.2 - gap, 0.8 + gap),
     ]
     tile = 40.0
+    # The cross and the key open on the top face (tiles centred at x = -40 and 0 mm); the U on the +x face,
+    # centred 15 mm up its 30 mm height, its slot towards +z.
     placed = []
-    for k, h in enumerate(hole_sections):
-        c = centred(h)
-        cx = -tile + k * tile  # tiles of 40 mm centred at -40, 0, 40 mm
-        placed.append([(x + cx, y) for x, y in c])
-    # The cut line through each tile's centre must not pass through a hole vertex.
-    for h, cx in zip(placed, (-tile, 0.0, tile)):
+    for k, h in enumerate(hole_sections[:2]):
+        cx = -tile + k * tile
+        placed.append([(x + cx, y) for x, y in centred(h)])
+    for h, cx in zip(placed, (-tile, 0.0)):
         for x, _ in h:
             if abs(x - cx) < 1e-9:
                 raise SystemExit("a hole vertex lies on its tile's cut line")
-    block = socket(placed, (3 * tile, 50.0, 30.0), 20.0)
+    side = [(u, v + 15.0) for u, v in centred(hole_sections[2])]
+    block = socket(placed + [None], side, (3 * tile, 50.0, 30.0), 20.0)
     check_closed(block, "socket")
     block.write_obj(os.path.join(out, "socket.obj"),
-                    "socket 120 x 50 x 30 mm with blind holes 20 mm deep: cross, key, U (bottom face at z = 0)")
+                    "socket 120 x 50 x 30 mm with blind holes 20 mm deep: cross and key on the top face, U on the +x "
+                    "face (bottom face at z = 0)")
     for name, sec in peg_sections.items():
         m = prism(centred(sec), 0.04)
         check_closed(m, name)

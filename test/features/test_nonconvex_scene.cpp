@@ -33,17 +33,21 @@ TEST(NonConvexScene, DetectsTheThreeHolesAsNonConvexWithTheirSymmetry)
     EXPECT_TRUE(socket.isWatertight());
     const auto holes = features::detectHoles(socket);
     ASSERT_EQ(holes.size(), 3u);
-    // Along x: the cross at -40 mm, the key at 0, the U at +40 mm; all blind, 20 mm deep, opening up.
-    const double xs[] = {-0.04, 0.0, 0.04};
+    // The cross at x = -40 mm and the key at 0 open up on the top face (z = 30 mm), the U on the +x face (x = 60
+    // mm, 15 mm up); all blind, 20 mm deep.
+    const Eigen::Vector3d openings[] = {{-0.04, 0.0, 0.03}, {0.0, 0.0, 0.03}, {0.06, 0.0, 0.015}};
+    const Eigen::Vector3d directions[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()};
     const int orders[] = {4, 1, 1};
     for (std::size_t i = 0; i < 3; ++i)
     {
         SCOPED_TRACE(holes[i].name);
         EXPECT_EQ(holes[i].section.kindName(), "non_convex");
-        EXPECT_NEAR(holes[i].frame.translation().x(), xs[i], 1e-3);
+        // The opening centre is the section's centroid: off the designed centre by the centroid's offset (the
+        // key's and the U's lie 1.9 and 0.56 mm from their outlines' centres, along the tab or the slot).
+        EXPECT_LT((holes[i].frame.translation() - openings[i]).norm(), 2e-3) << holes[i].frame.translation().transpose();
         EXPECT_NEAR(holes[i].depth, 0.02, 1e-6);
         EXPECT_FALSE(holes[i].through);
-        EXPECT_GT(holes[i].openingDirection().z(), 0.999);
+        EXPECT_GT(holes[i].openingDirection().dot(directions[i]), 0.999999);
         EXPECT_EQ(holes[i].section.symmetryOrder(), orders[i]);
         const Section2D s = holes[i].section.toSection2D();
         EXPECT_FALSE(s.convex);
@@ -131,7 +135,7 @@ TEST(NonConvexScene, RulesSendEachPegToItsHoleAndGtoInsertsIt)
         const Eigen::Vector3d leadWorld = Eigen::Vector3d(last->getX(), last->getY(), last->getZ()) + rot * lead;
         const Place *goal = env->scene().place(expected[a]);
         EXPECT_TRUE(goal->contains(leadWorld)) << leadWorld.transpose();
-        EXPECT_LT(leadWorld.z(), goal->openingCenter().z() - 0.5 * (goal->zMax - goal->zMin) + 1e-6);
+        EXPECT_GT((goal->openingCenter() - leadWorld).dot(goal->openingDirection()), 0.5 * (goal->zMax - goal->zMin) - 1e-6);
         auto fine = makeSpaceInformation(*env, exp.actions[a].object, env->motionResolution() / 10.0);
         for (std::size_t k = 0; k < path->getStateCount(); ++k)
             EXPECT_TRUE(fine->isValid(path->getState(k))) << "state " << k;

@@ -182,7 +182,7 @@ namespace
              {},
              deepHoleIsTenTimesAsDeepAsWide},
             {"nonconvex_sections",
-             {{"P_CROSS", kUp}, {"P_KEY", kUp}, {"P_U", kUp}},
+             {{"P_CROSS", kUp}, {"P_KEY", kUp}, {"P_U", v(1, 0, 0)}},
              // Every peg 0.2 mm smaller than its hole on each side; widths are the thinnest parts (the cross's
              // arms, the key's tab, the U's arms). The key's circles are 31-sided and the U's centroids 74.6 um
              // apart, so their gaps at the centred pose are 0.11679 and 0.12545 mm (computed outside the library
