@@ -204,6 +204,30 @@ TEST(NonConvexSections, CrossInALargerCrossFitsAtTheRightRoll)
     }
 }
 
+TEST(NonConvexSections, AFitWindowNarrowerThanTheScanStepIsFound)
+{
+    // A cross with one longer arm has no symmetry: its rolls are scanned every 0.05 degrees over a full turn.
+    // With a gap of 2 um its fit window is about +-0.012 degrees wide, between two scan samples: the
+    // edge-parallel candidate rolls and the refinement of the best local maxima must find it (either alone does
+    // here: with the edge-parallel candidates switched off this still passes, the refinement climbs into it).
+    auto lopsided = [](double grow) {
+        auto v = crossOutline(0.003 + grow, 0.009 + grow);
+        v[1].x() = v[2].x() = 0.011 + grow;
+        return v;
+    };
+    const double gap = 2e-6, turn = 1.2345;
+    const Section2D peg = Section2D::polygon(lopsided(0.0));
+    const Section2D hole = Section2D::polygon(lopsided(gap)).rotated(turn);
+    ASSERT_EQ(peg.symmetryOrder(), 1);
+    double roll = 0.0;
+    // Centred on their own centroids, which the longer arm moves by different amounts, the gap is a little
+    // under the designed one (1.95 um); missing the window would give a negative clearance.
+    const double c = sectionClearance(peg, hole, &roll);
+    EXPECT_GT(c, 0.9 * gap);
+    EXPECT_LE(c, gap + 1e-9);
+    EXPECT_LT(wrapDiff(roll, turn, 2.0 * M_PI), 2e-4) << roll;
+}
+
 TEST(NonConvexSections, CrossDoesNotFitAUOrAKeyOfSimilarSize)
 {
     const Section2D cross = Section2D::polygon(crossOutline(0.003, 0.009));
