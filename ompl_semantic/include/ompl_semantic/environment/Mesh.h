@@ -71,7 +71,8 @@ namespace ompl_semantic
         /** \brief Rotational symmetry order about the prism axis (0 = continuous, 1 = none). A given polygon's is
             measured from its outline: the largest k such that turning it by 2 pi / k about its centroid maps it
             onto itself within 1e-6 of its circumradius (a plus-shaped cross: 4; a U or a key: 1; a regular
-            n-gon given by its vertices: n). */
+            n-gon given by its vertices: n). The tolerance is for exact outlines: one measured from a mesh with
+            rounding noise may get 1, which is safe (the goal then allows only the one roll the fit found). */
         int symmetryOrder() const;
         double area() const;
         /** \brief The width that clearances are relative to. For a convex section, the smallest caliper width.
