@@ -3,7 +3,8 @@
 
 Campaigns measured in parts (GTO at 20 x 60 s in one directory, the other planners at a shorter limit in another)
 are joined by campaign name: each DIR holds one sub-directory per campaign (CAMPAIGN/runs/ACTION/PLANNER/RUN.json,
-as bench writes them). Every figure is solve time only (Benchmark's "time REAL"); an unsolved run is counted at
+as bench writes them). When several DIRs hold runs of one planner on one action, the last DIR given wins (a
+re-run at a longer limit replaces the earlier runs). Every figure is solve time only (Benchmark's "time REAL"); an unsolved run is counted at
 its own time limit, so a median of a planner that solved at most half its runs is a lower bound, and so is a
 speed-up over it (marked >=). Usage:
 
@@ -19,12 +20,18 @@ from collections import defaultdict
 STRATEGIES = {"G", "GT", "GTS", "GO", "GTO"}  # the library's own; the others are stock OMPL planners
 
 
+def is_strategy(name):
+    """G, GT, ..., and their named variants (GTO_no_corridor)."""
+    return name in STRATEGIES or name.split("_")[0] in STRATEGIES
+
+
 def load(dirs):
-    """campaign -> action -> planner -> list of (solved, time, limit, revalidated, reason)"""
+    """campaign -> action -> planner -> list of (solved, time, limit, reason, (inner-planner steps, corridor steps))"""
     data = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
     oracle = {}
     gto_oracle = set()
     for d in dirs:
+        seen = set()  # (campaign, action, planner) of this DIR: they replace what earlier DIRs had
         for campaign in sorted(p for p in pathlib.Path(d).iterdir() if (p / "runs").is_dir()):
             for rec_file in sorted((campaign / "runs").glob("*/*/*.json")):
                 rec = json.loads(rec_file.read_text())
@@ -38,7 +45,12 @@ def load(dirs):
                     reason = "time"
                 else:
                     reason = "early"
-                data[campaign.name][rec["action"]][rec["planner"]].append((solved, t, limit, reason))
+                key = (campaign.name, rec["action"], rec["planner"])
+                if key not in seen:
+                    seen.add(key)
+                    data[campaign.name][rec["action"]][rec["planner"]] = []
+                steps = (int(props.get("inner planner steps INTEGER", "0")), int(props.get("corridor steps INTEGER", "0")))
+                data[campaign.name][rec["action"]][rec["planner"]].append((solved, t, limit, reason, steps))
             # The oracle measured beside GTO's runs (the first directory that has them), else the first one found.
             has_gto = (campaign / "runs").glob("*/GTO/*.json")
             for o in (campaign / "oracle").glob("*.json") if (campaign / "oracle").is_dir() else []:
@@ -51,17 +63,18 @@ def load(dirs):
 
 
 def cell_time(runs):
-    med = statistics.median(t for _, t, _, _ in runs)
+    med = statistics.median(t for _, t, *_ in runs)
     censored = 2 * sum(1 for s, *_ in runs if not s) >= len(runs)
     return med, censored
 
 
 def main():
     data, oracle = load(sys.argv[1:])
-    print("| campaign | action | GTO solved | GTO median (s) | x oracle | GO solved (limit) | GO median (s) | best stock "
+    print("| campaign | action | GTO solved | GTO median (s) | x oracle | GTO median inner-planner / corridor steps "
+          "| GTO without corridor: solved, median (s) | GO solved (limit) | GO median (s) | best stock "
           "planner | its solved (limit) | its median (s) | GTO speed-up over best stock | unsolved runs of the others: "
           "out of time / stopped early |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for campaign in sorted(data):
         for action in sorted(data[campaign]):
             planners = data[campaign][action]
@@ -75,29 +88,33 @@ def main():
             for name, runs in planners.items():
                 if name == "GTO":
                     continue
-                out_of_time += sum(1 for *_, r in runs if r == "time")
-                early += sum(1 for *_, r in runs if r == "early")
-                if name in STRATEGIES:
+                out_of_time += sum(1 for *_, r, _ in runs if r == "time")
+                early += sum(1 for *_, r, _ in runs if r == "early")
+                if is_strategy(name):
                     continue
                 med, cens = cell_time(runs)
                 if bmed is None or med < bmed:
                     best, bmed, bcens = name, med, cens
             go = planners.get("GO")
             if go:
-                go_cell = f"{sum(1 for s, *_ in go if s)}/{len(go)} ({'/'.join(f'{lim:g}' for lim in sorted({l for *_, l, _ in go}))} s)"
+                go_cell = f"{sum(1 for s, *_ in go if s)}/{len(go)} ({'/'.join(f'{lim:g}' for lim in sorted({r[2] for r in go}))} s)"
                 go_med = f"{cell_time(go)[0]:.3f}"
             else:
                 go_cell, go_med = "-", "-"
             o = oracle.get((campaign, action))
             xo = f"{gmed / o:.1f}" if o else "-"
+            steps = (f"{statistics.median(r[4][0] for r in gto):g} / {statistics.median(r[4][1] for r in gto):g}")
+            nc = planners.get("GTO_no_corridor")
+            nc_cell = f"{sum(1 for s, *_ in nc if s)}/{len(nc)}, {cell_time(nc)[0]:.3f}" if nc else "-"
+            head = f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | {steps} | {nc_cell} | {go_cell} | {go_med}"
             if best is None:
-                print(f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | {go_cell} | {go_med} | - | - | - | - | - |")
+                print(f"{head} | - | - | - | - | - |")
                 continue
             runs = planners[best]
             bsolved = sum(1 for s, *_ in runs if s)
-            limits = sorted({lim for *_, lim, _ in runs})
+            limits = sorted({r[2] for r in runs})
             speed = ("≥" if bcens and not gcens else "") + f"{bmed / gmed:.0f}"
-            print(f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | {go_cell} | {go_med} | {best} | {bsolved}/{len(runs)} "
+            print(f"{head} | {best} | {bsolved}/{len(runs)} "
                   f"({'/'.join(f'{lim:g}' for lim in limits)} s) | {bmed:.3f} | {speed} | {out_of_time} / {early} |")
 
 
