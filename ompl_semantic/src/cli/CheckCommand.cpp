@@ -230,9 +230,15 @@ namespace ompl_semantic::cli
         std::cout << "\nclearances (movable body in a hole of the same shape)\n";
         for (const auto &c : env->clearances())
             if (c.sameShape)
-                std::printf("  %-8s in %-6s radial %.4f mm (%.2f %% of width %.2f mm), FCL distance at the inserted pose %.4f mm%s\n",
+            {
+                // Only a section that fits has an inserted pose to measure (Clearance::measured is -1 otherwise).
+                char measured[64] = "not measured (no inserted pose)";
+                if (c.measured >= 0.0)
+                    std::snprintf(measured, sizeof measured, "%.4f mm", c.measured * 1e3);
+                std::printf("  %-8s in %-6s radial %.4f mm (%.2f %% of width %.2f mm), FCL distance at the inserted pose %s%s\n",
                             c.body.c_str(), c.place.c_str(), c.section * 1e3, 100.0 * c.relative(), c.width * 1e3,
-                            c.measured * 1e3, c.section > 0 ? "" : "  DOES NOT FIT");
+                            measured, c.section > 0 ? "" : "  DOES NOT FIT");
+            }
         if (minC)
             std::printf("minimum clearance %.4f mm; motion resolution %.4f mm\n", *minC * 1e3, env->motionResolution() * 1e3);
         else
