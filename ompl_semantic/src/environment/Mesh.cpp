@@ -665,6 +665,23 @@ namespace ompl_semantic
             return g;
         }
 
+        /** The middle of the bracket [lo, hi] around a maximum of \a f after golden-section search: until the bracket
+            is narrower than \a tolerance or after \a iterations steps. */
+        template <typename F>
+        double goldenSectionMaximum(const F &f, double lo, double hi, double tolerance, int iterations)
+        {
+            const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
+            for (int i = 0; i < iterations && hi - lo > tolerance; ++i)
+            {
+                const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
+                if (f(m1) > f(m2))
+                    hi = m2;
+                else
+                    lo = m1;
+            }
+            return 0.5 * (lo + hi);
+        }
+
         double generalClearance(const Section2D &inner, const Section2D &outer, double period, double *bestAngle)
         {
             auto gap = [&](double angle) {
@@ -710,7 +727,6 @@ namespace ompl_semantic
                     best = s.first;
                     angle = s.second;
                 }
-            const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
             for (std::size_t r = 0; r < std::min<std::size_t>(16, maxima.size()); ++r)
             {
                 const std::size_t k = maxima[r].second;
@@ -719,15 +735,7 @@ namespace ompl_semantic
                     lo -= period;
                 if (k + 1 == c)
                     hi += period;
-                while (hi - lo > 1e-9)
-                {
-                    const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
-                    if (gap(m1) > gap(m2))
-                        hi = m2;
-                    else
-                        lo = m1;
-                }
-                const double refined = 0.5 * (lo + hi);
+                const double refined = goldenSectionMaximum(gap, lo, hi, 1e-9, 200);
                 const double g = gap(refined);
                 if (g > best)
                 {
@@ -774,17 +782,7 @@ namespace ompl_semantic
             }
         }
         // Refine around the best sample by golden-section search.
-        double lo = angle - period / steps, hi = angle + period / steps;
-        const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
-        for (int i = 0; i < 40; ++i)
-        {
-            const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
-            if (gap(m1) > gap(m2))
-                hi = m2;
-            else
-                lo = m1;
-        }
-        const double refined = 0.5 * (lo + hi);
+        const double refined = goldenSectionMaximum(gap, angle - period / steps, angle + period / steps, 0.0, 40);
         const double refinedGap = gap(refined);
         if (refinedGap > best)
         {
