@@ -414,14 +414,6 @@ namespace ompl_semantic
             return true;
         }
 
-        double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
-        {
-            const Eigen::Vector2d e = b - a;
-            const double len2 = e.squaredNorm();
-            const double t = len2 > 0.0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-            return (a + t * e - p).norm();
-        }
-
         /** Even-odd point-in-polygon test (crossing number). */
         bool insidePolygon(const std::vector<Eigen::Vector2d> &v, const Eigen::Vector2d &p)
         {
@@ -536,7 +528,7 @@ namespace ompl_semantic
                 const Eigen::Vector2d q = r * vertices[i];
                 double d = std::numeric_limits<double>::infinity();
                 for (std::size_t j = 0; j < vertices.size(); ++j)
-                    d = std::min(d, segmentDistance(vertices[j], vertices[(j + 1) % vertices.size()], q));
+                    d = std::min(d, segmentPointDistance(vertices[j], vertices[(j + 1) % vertices.size()], q));
                 same = d <= tol;
             }
             if (same)
@@ -612,7 +604,7 @@ namespace ompl_semantic
         {
             double d = std::numeric_limits<double>::infinity();
             for (std::size_t i = 0; i < n; ++i)
-                d = std::min(d, segmentDistance(vertices[i], vertices[(i + 1) % n], p));
+                d = std::min(d, segmentPointDistance(vertices[i], vertices[(i + 1) % n], p));
             return insidePolygon(vertices, p) ? d : -d;
         }
         bool inside = true;
@@ -748,6 +740,14 @@ namespace ompl_semantic
             return best;
         }
     }  // namespace
+
+    double segmentPointDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
+    {
+        const Eigen::Vector2d e = b - a;
+        const double len2 = e.squaredNorm();
+        const double t = len2 > 0.0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+        return (a + t * e - p).norm();
+    }
 
     double sectionClearance(const Section2D &inner, const Section2D &outer, double *bestAngle)
     {

@@ -40,14 +40,6 @@ namespace ompl_semantic
                 }
                 return true;
             }
-
-            double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
-            {
-                const Eigen::Vector2d e = b - a;
-                const double len2 = e.squaredNorm();
-                const double t = len2 > 0.0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-                return (a + t * e - p).norm();
-            }
         }  // namespace
 
         double outlineDistance(const Loop2D &a, const Loop2D &b)

@@ -18,14 +18,6 @@ namespace ompl_semantic
                 return a.x() * b.y() - a.y() * b.x();
             }
 
-            double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
-            {
-                const Eigen::Vector2d e = b - a;
-                const double len2 = e.squaredNorm();
-                const double t = len2 > 0.0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-                return (a + t * e - p).norm();
-            }
-
             /** Joins points closer than the tolerance into one node (a hash grid, neighbouring cells checked). */
             class PointWelder
             {
@@ -109,7 +101,7 @@ namespace ompl_semantic
         {
             double d = std::numeric_limits<double>::infinity();
             for (std::size_t i = 0; i < loop.size(); ++i)
-                d = std::min(d, segmentDistance(loop[i], loop[(i + 1) % loop.size()], p));
+                d = std::min(d, segmentPointDistance(loop[i], loop[(i + 1) % loop.size()], p));
             return d;
         }
 
@@ -130,7 +122,7 @@ namespace ompl_semantic
                     if (drop[prev])
                         continue;  // never drop two neighbours in one pass
                     if ((out[i] - out[prev]).norm() <= tolerance ||
-                        segmentDistance(out[prev], out[nxt], out[i]) <= tolerance)
+                        segmentPointDistance(out[prev], out[nxt], out[i]) <= tolerance)
                         drop[i] = true;
                 }
                 // the first and the last may both be dropped: keep the first then

@@ -424,6 +424,45 @@ namespace ompl_semantic
         return status;
     }
 
+    const corridor::PlaceCellGraph &MultiLevelPlanner::cellGraph(int place)
+    {
+        std::shared_ptr<const corridor::PlaceCellGraph> &graph = cellGraphs_[place];
+        if (!graph)
+            graph = std::make_shared<const corridor::PlaceCellGraph>(env_->freeSpace(), env_->scene().workspace, place);
+        return *graph;
+    }
+
+    MultiLevelPlanner::Turn MultiLevelPlanner::turnTowards(const ob::PlannerTerminationCondition &ptc, int place,
+                                                           const ob::State *current, const Eigen::Quaterniond &orientation,
+                                                           ob::State *moved, ob::State *turned)
+    {
+        // Turned on the spot when that is free, every later motion is a translation, checked exactly and cheaply
+        // (SweptMotionValidator); a motion that turns on the way is checked by conservative advancement, in steps
+        // as short as the clearance near the opening. Else (a peg lying on a shelf cannot stand up where it lies)
+        // turned at the centre of one of the nearest free cells, reached by a translation.
+        const Eigen::Isometry3d from = stateToPose(current);
+        Eigen::Isometry3d pose = from;
+        pose.linear() = orientation.toRotationMatrix();
+        poseToState(pose, turned);
+        if (si_->isValid(turned) && si_->checkMotion(current, turned))
+            return Turn::OnTheSpot;
+        const FreeSpace &fs = env_->freeSpace();
+        for (int c : corridor::nearestCells(fs, cellGraph(place), from.translation(), 64))
+        {
+            if (ptc)
+                return Turn::Stopped;
+            Eigen::Isometry3d there = from;
+            there.translation() = fs.cells()[static_cast<std::size_t>(c)].box.center();
+            poseToState(there, moved);
+            pose.translation() = there.translation();
+            poseToState(pose, turned);
+            if (si_->isValid(moved) && si_->isValid(turned) && si_->checkMotion(current, moved) &&
+                si_->checkMotion(moved, turned))
+                return Turn::AtAFreeCell;
+        }
+        return Turn::None;
+    }
+
     bool MultiLevelPlanner::keyStep(const ob::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
                                     ob::State *current, const ob::State *key, og::PathGeometric &path,
                                     std::string &report)
@@ -447,36 +486,11 @@ namespace ompl_semantic
             report = how;
             return true;
         };
-        // Turned on the spot when that is free, every later motion is a translation, checked exactly and cheaply
-        // (SweptMotionValidator); a motion that turns on the way is checked by conservative advancement, in steps
-        // as short as the clearance near the opening. Else (a peg lying on a shelf cannot stand up where it lies)
-        // turned at the centre of one of the nearest free cells, reached by a translation.
         ob::ScopedState<> turnedStart(space), moved(space);
-        at(stateToPose(current).translation(), turnedStart.get());
-        bool turnFirst = si_->isValid(turnedStart.get()) && si_->checkMotion(current, turnedStart.get());
-        bool moveFirst = false;
-        std::shared_ptr<const corridor::PlaceCellGraph> &graph = cellGraphs_[place];
-        if (!turnFirst)
-        {
-            if (!graph)
-                graph = std::make_shared<const corridor::PlaceCellGraph>(fs, env_->scene().workspace, place);
-            const Eigen::Isometry3d from = stateToPose(current);
-            for (int c : corridor::nearestCells(fs, *graph, from.translation(), 64))
-            {
-                if (ptc)
-                    return false;
-                Eigen::Isometry3d there = from;
-                there.translation() = fs.cells()[static_cast<std::size_t>(c)].box.center();
-                poseToState(there, moved.get());
-                at(there.translation(), turnedStart.get());
-                if (si_->isValid(moved.get()) && si_->isValid(turnedStart.get()) &&
-                    si_->checkMotion(current, moved.get()) && si_->checkMotion(moved.get(), turnedStart.get()))
-                {
-                    moveFirst = turnFirst = true;
-                    break;
-                }
-            }
-        }
+        const Turn turn = turnTowards(ptc, place, current, turned, moved.get(), turnedStart.get());
+        if (turn == Turn::Stopped)
+            return false;
+        const bool turnFirst = turn != Turn::None, moveFirst = turn == Turn::AtAFreeCell;
         std::vector<const ob::State *> prefix;
         std::string how;
         if (moveFirst)
@@ -496,8 +510,7 @@ namespace ompl_semantic
             return false;
 
         // Out of sight (a wall, a roof on the way): the body, turned, follows the centres of the place's free cells.
-        if (!graph)
-            graph = std::make_shared<const corridor::PlaceCellGraph>(fs, env_->scene().workspace, place);
+        const corridor::PlaceCellGraph &graph = cellGraph(place);
         const ob::State *start = turnFirst ? turnedStart.get() : current;
         corridor::CorridorRequest request;
         request.from = stateToPose(start).translation();
@@ -518,7 +531,7 @@ namespace ompl_semantic
         for (const Eigen::Vector3d &v : object.mesh.vertices)
             request.bodyBox.extend(turned * v);
         corridor::CorridorStats stats;
-        const std::vector<Eigen::Vector3d> points = corridor::findCorridor(fs, *graph, request, &stats);
+        const std::vector<Eigen::Vector3d> points = corridor::findCorridor(fs, graph, request, &stats);
         // Summed over the steps of the run that searched a corridor.
         auto add = [this](const std::string &name, std::size_t value) {
             const auto it = properties_.find(name);

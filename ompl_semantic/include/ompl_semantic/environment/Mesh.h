@@ -100,6 +100,9 @@ namespace ompl_semantic
         holds an edge-parallel roll (where the fits of prismatic parts lie). */
     double sectionClearance(const Section2D &inner, const Section2D &outer, double *bestAngle = nullptr);
 
+    /** \brief Distance from \a p to the segment [a, b] (to \a a when the segment is a point). */
+    double segmentPointDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p);
+
     /** \name Parametric solids, in their body frame: prisms are centred with their axis along z. */
     ///@{
     TriangleMesh makeBox(const Eigen::Vector3d &size);

@@ -131,6 +131,19 @@ namespace ompl_semantic
             knowledge: GT, GTS and every border that is no hole's opening). */
         bool randomKey(const Border &border, const ompl::base::PlannerTerminationCondition &ptc, ompl::base::State *key,
                        std::uint64_t &tries);
+        /** The face adjacency of \a place's free cells, built on its first use and kept. */
+        const corridor::PlaceCellGraph &cellGraph(int place);
+        enum class Turn
+        {
+            None,         ///< nowhere near: the body turns on the way
+            OnTheSpot,    ///< \a turned is the current position in the new orientation
+            AtAFreeCell,  ///< \a moved is a free cell's centre in the current orientation, \a turned the same there turned
+            Stopped       ///< the termination condition fired
+        };
+        /** Where the body can turn to \a orientation before translating: on the spot, else at one of the 64 free cells
+            of \a place nearest it, reached by a translation; every motion is checked. */
+        Turn turnTowards(const ompl::base::PlannerTerminationCondition &ptc, int place, const ompl::base::State *current,
+                         const Eigen::Quaterniond &orientation, ompl::base::State *moved, ompl::base::State *turned);
         /** GTO's motions to the key configuration \a key from \a current, both in \a place, in this order: turned on
             the spot (or at the nearest free cell where it can turn) then straight; straight; with the funnel, the
             body turned to the key's orientation along the centres of the place's free cells (corridor::findCorridor).
