@@ -1,5 +1,7 @@
-doc: Everything the library ships - ENVOn, the action ontology and the spatial-to-geometric mapping.
+doc: Everything the library ships - ENVOn, the action ontology, the spatial-to-geometric mapping and the
+  primitive actions of whole tasks (extract, put, move).
 imports:
   - envon.yaml
   - actions.yaml
   - mapping.yaml
+  - manipulation.yaml

@@ -78,7 +78,7 @@ rules:
     rule: rejected_hole(?a, ?p, occupied) :- candidate_hole(?a, ?p), hole_taken(?a, ?p).
   - id: goal_place_given
     doc: the reference geometry is itself a place
-    rule: goal_place(?a, ?p) :- reference_geometry(?a, ?p), instance_of(?p, Place).
+    rule: goal_place(?a, ?p) :- reference_geometry(?a, ?p), instance_of(?p, Place), not action_identity(?a, extract).
   - has_goal_place(?a) :- goal_place(?a, _).
   - id: rejected_shape
     rule: rejected_hole(?a, ?p, shape_mismatch) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), not same_shape(?o, ?p).

@@ -4,6 +4,7 @@
 //   mesh/       scenes with bad meshes   ompl-semantic check FILE
 //   knowledge/  rule and experiment files ompl-semantic query FILE
 //   campaign/   campaign files           ompl-semantic bench FILE --out DIR
+//   task/       task files               ompl-semantic task FILE
 // plus the error cases of the Datalog golden tests (test/datalog/cases/*.err), run through
 // `ompl-semantic query --no-shipped`, and mesh cases generated at test time (files too large to keep).
 // A case is NAME.yaml with NAME.err beside it: one regex per line, each must be found in stderr. Files whose
@@ -165,10 +166,16 @@ namespace
         return "bench " + quote(f) + " --quiet --out " + quote(out);
     }
 
+    std::string taskArgs(const fs::path &f)
+    {
+        return "task " + quote(f);
+    }
+
     const std::vector<Kind> kKinds = {{"scene", checkArgs, true},
                                       {"mesh", checkArgs, true},
                                       {"knowledge", queryArgs, false},
-                                      {"campaign", benchArgs, false}};
+                                      {"campaign", benchArgs, false},
+                                      {"task", taskArgs, false}};
 
     std::map<std::string, int> &counts()
     {
@@ -178,7 +185,7 @@ namespace
 
     /** The minimum number of cases per kind, so that a misplaced folder cannot make the test pass empty. */
     const std::map<std::string, int> kMinimum = {
-        {"scene", 50}, {"mesh", 12}, {"knowledge", 12}, {"campaign", 12}, {"datalog-golden", 10}, {"generated", 2}};
+        {"scene", 50}, {"mesh", 12}, {"knowledge", 12}, {"campaign", 12}, {"task", 12}, {"datalog-golden", 10}, {"generated", 2}};
 
     /** A scene with a fixed block and a movable mesh body whose file is \a mesh; \a limits is a `limits:` line. */
     std::string meshScene(const std::string &mesh, const std::string &limits)

@@ -8,6 +8,7 @@ namespace ompl_semantic::cli
         addPlanCommand(app);
         addQueryCommand(app);
         addBenchCommand(app);
+        addTaskCommand(app);
     }
 
     int runSelected(CLI::App &app)
@@ -22,6 +23,8 @@ namespace ompl_semantic::cli
             return runBench();
         if (app.got_subcommand("merge"))
             return runMerge();
+        if (app.got_subcommand("task"))
+            return runTask();
         return 2;
     }
 }  // namespace ompl_semantic::cli

@@ -18,4 +18,6 @@ namespace ompl_semantic::cli
     void addBenchCommand(CLI::App &app);
     int runBench();
     int runMerge();
+    void addTaskCommand(CLI::App &app);
+    int runTask();
 }  // namespace ompl_semantic::cli

@@ -6,6 +6,7 @@
 #include <limits>
 #include <array>
 #include <map>
+#include <unordered_map>
 #include <stdexcept>
 
 #include <boost/graph/detail/d_ary_heap.hpp>
@@ -139,6 +140,42 @@ namespace ompl_semantic
         std::vector<std::vector<int>> placeCells;    ///< free cells of each place, ascending
         std::vector<std::vector<int>> placeBorders;  ///< borders of each place, ascending
 
+        /** An update after bodies moved (FreeSpace's update constructor): the previous leaves by (depth, index),
+            the world boxes the moved bodies left and entered, and how many leaves were taken over. */
+        const FreeSpace *previous = nullptr;
+        std::unordered_map<std::uint64_t, int> previousLeaves;
+        std::vector<Eigen::AlignedBox3d> changed;
+        std::size_t reused = 0;
+
+        /** The key of the octree node \a box at \a depth: its depth and integer position at that depth. */
+        std::uint64_t nodeKey(const Eigen::AlignedBox3d &box, int depth, const Eigen::AlignedBox3d &workspace) const
+        {
+            std::uint64_t key = static_cast<std::uint64_t>(depth);
+            for (int a = 0; a < 3; ++a)
+            {
+                const double cell = workspace.sizes()[a] / static_cast<double>(1ULL << depth);
+                const auto i = static_cast<std::uint64_t>(std::llround((box.min()[a] - workspace.min()[a]) / cell));
+                key = (key << 20) | (i & 0xFFFFF);
+            }
+            return key;
+        }
+
+        /** True if the cell \a box (grown by the margin) meets a box a moved body left or entered. */
+        bool meetsChange(const Eigen::AlignedBox3d &box) const
+        {
+            Eigen::AlignedBox3d grown = box;
+            grown.min().array() -= margin;
+            grown.max().array() += margin;
+            for (const auto &c : changed)
+                if (grown.intersects(c))
+                    return true;
+            return false;
+        }
+
+        /** The leaves of node \a box as the previous free space had them: its own leaf, an ancestor's state (the
+            node was not split then, and nothing near it changed), or its children's. */
+        void reuse(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth);
+
         /** A body near an octree cell: the triangles that may touch the cell, and the FCL object that the cell
             is tested against, the body's own or one built over fewer triangles that hold those. */
         struct Near
@@ -234,6 +271,12 @@ namespace ompl_semantic
     FreeSpace::FreeSpace(const Scene &scene, int maxDepth, std::vector<std::shared_ptr<CollisionBody>> bodies)
       : scene_(scene), maxDepth_(maxDepth), impl_(std::make_shared<Impl>())
     {
+        build(std::move(bodies));
+    }
+
+    void FreeSpace::build(std::vector<std::shared_ptr<CollisionBody>> bodies)
+    {
+        const Scene &scene = scene_;
         for (auto &cb : bodies)
         {
             auto obj = std::make_unique<fcl::CollisionObjectd>(cb->geometry, cb->pose.linear(), cb->pose.translation());
@@ -257,6 +300,63 @@ namespace ompl_semantic
                 cells_[i].place < static_cast<int>(scene.places.size()))
                 impl_->placeCells[static_cast<std::size_t>(cells_[i].place)].push_back(static_cast<int>(i));
         deriveBorders();
+    }
+
+    FreeSpace::FreeSpace(const Scene &scene, const FreeSpace &previous,
+                         std::vector<std::shared_ptr<CollisionBody>> bodies, std::vector<Eigen::AlignedBox3d> changed)
+      : scene_(scene), maxDepth_(previous.maxDepth_), impl_(std::make_shared<Impl>())
+    {
+        impl_->previous = &previous;
+        impl_->changed = std::move(changed);
+        for (std::size_t i = 0; i < previous.cells_.size(); ++i)
+            impl_->previousLeaves[impl_->nodeKey(previous.cells_[i].box, previous.cells_[i].depth, scene.workspace)] =
+                static_cast<int>(i);
+        build(std::move(bodies));
+        impl_->previous = nullptr;
+        impl_->previousLeaves.clear();
+    }
+
+    std::size_t FreeSpace::reusedCells() const
+    {
+        return impl_->reused;
+    }
+
+    void FreeSpace::Impl::reuse(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth)
+    {
+        const Eigen::AlignedBox3d &ws = fs.scene_.workspace;
+        for (int d = depth; d >= 0; --d)
+        {
+            // The ancestor at depth d holds the node's minimum corner: its box is found by flooring that corner.
+            Eigen::AlignedBox3d at;
+            for (int a = 0; a < 3; ++a)
+            {
+                const double cell = ws.sizes()[a] / static_cast<double>(1ULL << d);
+                const double lo = ws.min()[a] + cell * std::floor((box.min()[a] - ws.min()[a]) / cell + 1e-9);
+                at.min()[a] = lo;
+                at.max()[a] = lo + cell;
+            }
+            auto it = previousLeaves.find(nodeKey(at, d, ws));
+            if (it == previousLeaves.end())
+                continue;
+            Cell c = previous->cells_[static_cast<std::size_t>(it->second)];
+            c.box = box;
+            c.depth = depth;
+            fs.cells_.push_back(c);
+            ++reused;
+            return;
+        }
+        const Eigen::Vector3d center = box.center();
+        for (int k = 0; k < 8; ++k)
+        {
+            Eigen::Vector3d lo = box.min(), hi = center;
+            for (int a = 0; a < 3; ++a)
+                if (k & (1 << a))
+                {
+                    lo[a] = center[a];
+                    hi[a] = box.max()[a];
+                }
+            reuse(fs, Eigen::AlignedBox3d(lo, hi), depth + 1);
+        }
     }
 
     int FreeSpace::placeAt(const Eigen::Vector3d &p) const
@@ -292,6 +392,11 @@ namespace ompl_semantic
 
     void FreeSpace::Impl::classify(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby)
     {
+        if (previous && !meetsChange(box))
+        {
+            reuse(fs, box, depth);
+            return;
+        }
         // The cell meets a body's surface iff FCL finds its box touching one of the body's triangles (the
         // cell's box against the body's bounding box first, as a broad phase would). Only the triangles near
         // the cell are asked, through a model built over those for the cell and its children.

@@ -2,12 +2,60 @@
 
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
+#include <functional>
+#include <map>
 #include <set>
 
 #include "ompl_semantic/environment/YamlReader.h"
 
 namespace ompl_semantic
 {
+    namespace
+    {
+        /** Every depends_on names an earlier or later action of the file, and they form no cycle. */
+        void checkDependencies(const std::vector<ActionSpec> &actions)
+        {
+            std::map<std::string, std::size_t> index;
+            for (std::size_t i = 0; i < actions.size(); ++i)
+                index[actions[i].id] = i;
+            for (const auto &a : actions)
+                for (const auto &d : a.dependsOn)
+                {
+                    if (!index.count(d))
+                        throw InputError(a.dependsWhere, "action '" + a.id + "': depends_on names no action of the file: '" + d + "'");
+                    if (d == a.id)
+                        throw InputError(a.dependsWhere, "action '" + a.id + "': depends on itself");
+                }
+            // Depth-first search; a node met again while on the stack closes a cycle.
+            std::vector<int> state(actions.size(), 0);  // 0 new, 1 on the stack, 2 done
+            std::vector<std::string> stack;
+            std::function<void(std::size_t)> visit = [&](std::size_t i) {
+                state[i] = 1;
+                stack.push_back(actions[i].id);
+                for (const auto &d : actions[i].dependsOn)
+                {
+                    const std::size_t j = index.at(d);
+                    if (state[j] == 1)
+                    {
+                        std::string cycle;
+                        for (auto it = std::find(stack.begin(), stack.end(), d); it != stack.end(); ++it)
+                            cycle += *it + " -> ";
+                        throw InputError(actions[i].dependsWhere, "action '" + actions[i].id +
+                                                                      "': the dependencies form a cycle (" + cycle + d + ")");
+                    }
+                    if (state[j] == 0)
+                        visit(j);
+                }
+                stack.pop_back();
+                state[i] = 2;
+            };
+            for (std::size_t i = 0; i < actions.size(); ++i)
+                if (state[i] == 0)
+                    visit(i);
+        }
+    }  // namespace
+
     Experiment loadExperiment(const std::string &path)
     {
         const YAML::Node root = loadYamlFile(path);
@@ -50,58 +98,16 @@ namespace ompl_semantic
         std::set<std::string> ids;
         for (std::size_t i = 0; i < actions.size(); ++i)
         {
-            MapReader r(path, actions[i], "action " + std::to_string(i + 1));
-            ActionSpec a;
-            a.where = r.location();
-            a.id = r.name("id", "a" + std::to_string(i + 1));
+            ActionSpec a = readAction(path, actions[i], i);
             if (!ids.insert(a.id).second)
-                r.fail(r.required("id"), "two actions have the id '" + a.id + "'");
-            a.identity = r.oneOf("identity", {"insert", "put"}, "");
-            a.object = r.name("object");
-            a.reference = r.name("reference");
-            if (r.has("constraints"))
             {
-                YAML::Node cs = r.required("constraints");
-                if (!cs.IsSequence())
-                    r.fail(cs, "'constraints' must be a list");
-                for (std::size_t j = 0; j < cs.size(); ++j)
-                {
-                    SpatialConstraintSpec c;
-                    c.where = locationOf(path, cs[j]);
-                    c.subject = a.object;
-                    c.target = a.reference;
-                    const std::vector<std::string> known = {"shape_aligned", "point_to", "inside", "top", "down",
-                                                            "front", "back", "left", "right"};
-                    if (cs[j].IsScalar())
-                    {
-                        c.relation = toName(path, cs[j], "constraint");
-                    }
-                    else
-                    {
-                        MapReader cr(path, cs[j], "action '" + a.id + "': constraint " + std::to_string(j + 1));
-                        c.relation = cr.name("relation");
-                        c.subject = cr.name("object", a.object);
-                        c.target = cr.name("reference", a.reference);
-                        cr.finish();
-                    }
-                    bool ok = false;
-                    for (const auto &k : known)
-                        ok = ok || k == c.relation;
-                    if (!ok)
-                    {
-                        std::string list;
-                        for (const auto &k : known)
-                            list += (list.empty() ? "" : ", ") + k;
-                        throw InputError(c.where, "action '" + a.id + "': unknown spatial relation '" + c.relation +
-                                                      "' (known: " + list + ")");
-                    }
-                    a.constraints.push_back(c);
-                }
+                const YAML::Node idNode = actions[i]["id"];
+                throw InputError(locationOf(path, idNode.IsDefined() ? idNode : actions[i]),
+                                 "action " + std::to_string(i + 1) + ": two actions have the id '" + a.id + "'");
             }
-            a.severalGoals = r.oneOf("several_goals", {"union", "refuse"}, "union");
-            r.finish();
-            e.actions.push_back(a);
+            e.actions.push_back(std::move(a));
         }
+        checkDependencies(e.actions);
         if (top.has("planning"))
         {
             MapReader p(path, top.required("planning"), "planning");
@@ -115,6 +121,7 @@ namespace ompl_semantic
             p.finish();
         }
         top.optional("campaign");  // read by loadCampaign
+        top.optional("task");      // read by loadTask
         top.finish();
         return e;
     }

@@ -19,6 +19,15 @@ namespace ompl_semantic
         return p;
     }
 
+    double InsertionRegion::radialExcess(const Eigen::Vector3d &acrossAxis) const
+    {
+        if (lateral.isZero())
+            return acrossAxis.norm();
+        const Eigen::Vector3d v = into.cross(lateralAxis);
+        return std::hypot(std::max(0.0, std::abs(acrossAxis.dot(lateralAxis)) - lateral.x()),
+                          std::max(0.0, std::abs(acrossAxis.dot(v)) - lateral.y()));
+    }
+
     InsertionGoal::InsertionGoal(const ompl::base::SpaceInformationPtr &si, InsertionRegion region, std::uint_fast32_t seed)
       : ompl::base::GoalSampleableRegion(si), region_(std::move(region)), targets_(region_.orientation.targetRotations())
     {
@@ -33,7 +42,7 @@ namespace ompl_semantic
         const Eigen::Vector3d lead = pose * region_.leadBody;
         const Eigen::Vector3d rel = lead - region_.openingCenter;
         const double along = rel.dot(region_.into);
-        const double radial = (rel - along * region_.into).norm();
+        const double radial = region_.radialExcess(rel - along * region_.into);
         const double outside = std::max({0.0, region_.minDepth - along, along - region_.maxDepth});
         const double pos = std::hypot(radial, outside) / region_.tolerance;
         const double ang = region_.orientation.angularError(q) / region_.angleTolerance;
@@ -50,7 +59,12 @@ namespace ompl_semantic
             const Eigen::AngleAxisd roll(rng_.uniformReal(-M_PI, M_PI), region_.orientation.primary.worldTarget);
             q = Eigen::Quaterniond(roll) * q;
         }
-        poseToState(region_.pose(depth, q.normalized()), st);
+        Eigen::Isometry3d pose = region_.pose(depth, q.normalized());
+        if (!region_.lateral.isZero())
+            pose.translation() += rng_.uniformReal(-region_.lateral.x(), region_.lateral.x()) * region_.lateralAxis +
+                                  rng_.uniformReal(-region_.lateral.y(), region_.lateral.y()) *
+                                      region_.into.cross(region_.lateralAxis);
+        poseToState(pose, st);
     }
 
     void InsertionGoal::sampleGoal(ompl::base::State *st) const

@@ -1,5 +1,8 @@
 #include "ompl_semantic/query/QueryConstructor.h"
 
+#include "ompl_semantic/environment/Occupancy.h"
+#include "ompl_semantic/query/GoalRegions.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -134,25 +137,10 @@ namespace ompl_semantic
                 kb.addFact("has_origin", {sym(p.name), v3(p.floorCenter())}, s);
                 if (p.throughHole)
                     kb.addFact("through_hole", {sym(p.name)}, s);
-                // A body other than the hole's own with a vertex strictly inside the hole holds it already.
-                const Eigen::Isometry3d toPlace = p.pose.inverse();
+                // Any body in the hole, fixed or movable, holds it already (Occupancy.h).
                 for (const auto &b : scene.bodies)
-                {
-                    if (b.name == p.body)
-                        continue;
-                    const Eigen::Isometry3d bodyToPlace = toPlace * b.pose;
-                    const double eps = 1e-6;
-                    for (const auto &v : b.mesh.vertices)
-                    {
-                        const Eigen::Vector3d q = bodyToPlace * v;
-                        if (q.z() > p.zMin + eps && q.z() < p.zMax - eps &&
-                            p.section->signedDistance(q.head<2>() - p.sectionCenter) > eps)
-                        {
-                            kb.addFact("occupies", {sym(b.name), sym(p.name)}, src + ": body " + b.name + " in " + p.name);
-                            break;
-                        }
-                    }
-                }
+                    if (occupiesHole(b, p))
+                        kb.addFact("occupies", {sym(b.name), sym(p.name)}, src + ": body " + b.name + " in " + p.name);
             }
         }
         const auto &borders = env.freeSpace().borders();
@@ -185,7 +173,8 @@ namespace ompl_semantic
         kb.addFact("instance_of", {sym(a.id), sym("PrimitiveAction")}, s);
         kb.addFact("action_identity", {sym(a.id), sym(a.identity)}, s);
         kb.addFact("manipulated_object", {sym(a.id), sym(a.object)}, s);
-        kb.addFact("reference_geometry", {sym(a.id), sym(a.reference)}, s);
+        if (!a.reference.empty())  // a move to a pose gets the place at the pose (emitTaskActionFacts)
+            kb.addFact("reference_geometry", {sym(a.id), sym(a.reference)}, s);
         for (const auto &c : a.constraints)
             kb.addFact("spatial_constraint", {sym(a.id), sym(c.relation), sym(c.subject), sym(c.target)}, c.where.str());
     }
@@ -237,9 +226,11 @@ namespace ompl_semantic
         for (const auto &f : extraFiles)
             kb.loadFile(f);
         emitSceneFacts(env, kb);
+        emitPlaceFacts(env, kb);
         for (const auto &a : actions)
         {
             emitActionFacts(a, kb);
+            emitTaskActionFacts(env, a, kb);
             emitTopologicalCosts(env, a, kb);
         }
         kb.evaluate();
@@ -289,7 +280,7 @@ namespace ompl_semantic
             throw InputError(action.where, "action '" + action.id + "': no body named '" + action.object + "'");
         if (!body->movable)
             throw InputError(action.where, "action '" + action.id + "': body '" + action.object + "' is fixed, not movable");
-        if (!scene.body(action.reference) && !scene.place(action.reference))
+        if (!action.target && !scene.body(action.reference) && !scene.place(action.reference))
             throw InputError(action.where, "action '" + action.id + "': no body or place named '" + action.reference + "'");
 
         auto q = std::make_shared<PathPlanningQuery>(si);
@@ -419,9 +410,10 @@ namespace ompl_semantic
             c.place = rk.place;
             c.rankCost = rk.cost;
             const Place *goal = scene.place(c.place);
-            if (!goal || goal->kind != Place::Kind::Hole)
+            if (!goal || (goal->kind != Place::Kind::Hole && action.identity == "insert"))
                 throw InputError(action.where, "action '" + action.id + "': goal place '" + c.place +
-                                                   "' is not the inside of a hole; only insertions are supported");
+                                                   "' is not the inside of a hole; an insert needs one (put or move "
+                                                   "an object into a region place)");
             for (std::size_t i = 0; i < scene.places.size(); ++i)
                 if (scene.places[i].name == c.place)
                     c.placeIndex = static_cast<int>(i);
@@ -436,6 +428,14 @@ namespace ompl_semantic
                 for (const auto &a : kb_.query("goal_constraint(" + action.id + ", " + c.place + ", " + rel + ", ?e, ?v)"))
                     c.constraints.push_back(constraintOf(rel, a[0].second, a[1].second));
 
+            if (action.identity != "insert")
+            {
+                // extract, put, move: their region (GoalRegions.h), the rules' constraints kept for the record.
+                const ActionGoal g = actionGoal(env_, kb_, action, *goal);
+                c.region = g.region;
+                c.clearance = g.clearance;
+                return c;
+            }
             // Goal region: on the hole's axis, aligned as the constraints say.
             const Clearance *clear = env_.clearance(action.object, c.place);
             c.clearance = clear ? clear->section : 0.0;

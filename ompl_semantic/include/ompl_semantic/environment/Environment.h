@@ -24,6 +24,16 @@ namespace ompl_semantic
         double relative() const { return width > 0 ? section / width : 0.0; }
     };
 
+    /** \brief What Environment::withBodyAt() computed again after one body moved, and what it kept. */
+    struct SceneUpdate
+    {
+        std::size_t cellsKept = 0;        ///< octree leaves taken over unchanged
+        std::size_t cellsClassified = 0;  ///< octree cells classified with FCL again
+        std::size_t clearancesMeasured = 0;  ///< FCL distances at inserted poses measured again
+        bool fullRebuild = false;         ///< the body owns places (its holes): everything was built again
+        double seconds = 0.0;
+    };
+
     /** \brief The multi-level environment model of one scene (paper 2.4.1): rigid bodies with their FCL
         geometry, the free-space cells, places, borders and the topological graph, and the clearances that
         decide the motion-validation resolution. */
@@ -57,7 +67,18 @@ namespace ompl_semantic
             the opening, on the hole's axis. */
         Eigen::Isometry3d insertedPose(const RigidBody &body, const Place &place, double depth, double roll) const;
 
+        /** \brief This environment with body \a body at \a pose (the scene as a task changes it): the bodies' FCL
+            geometry is shared, the collision worlds made again, the free space classified again only in the octree
+            cells that the body's old and new boxes meet, the clearances measured again only in the holes those boxes
+            meet. A body that owns places (a block with holes) makes everything be built again. The result equals
+            Environment(scene with the body moved) (test/tasks). \throws InputError if there is no such body. */
+        std::unique_ptr<Environment> withBodyAt(const std::string &body, const Eigen::Isometry3d &pose,
+                                                SceneUpdate *update = nullptr) const;
+
     private:
+        /** The moved copy of withBodyAt(). */
+        Environment(const Environment &previous, std::size_t moved, const Eigen::Isometry3d &pose, SceneUpdate &update);
+
         Scene scene_;
         std::vector<std::shared_ptr<CollisionBody>> bodies_;  ///< FCL geometry of every body, built once
         std::map<std::string, std::shared_ptr<const CollisionWorld>> worlds_;  ///< per movable body

@@ -55,6 +55,14 @@ namespace ompl_semantic
         FreeSpace(const Scene &scene, int maxDepth);
         /** \brief As above, classifying cells against the already built \a bodies (from makeSceneBodies(scene)). */
         FreeSpace(const Scene &scene, int maxDepth, std::vector<std::shared_ptr<struct CollisionBody>> bodies);
+        /** \brief The free space of \a scene, where only bodies within the world boxes \a changed differ from the
+            scene of \a previous (a body moved out of one box into another; places unchanged): the octree cells that
+            meet no changed box are taken from \a previous, the others classified as the constructor above does.
+            The result equals a fresh build of \a scene. \a previous is read during the call only. */
+        FreeSpace(const Scene &scene, const FreeSpace &previous, std::vector<std::shared_ptr<struct CollisionBody>> bodies,
+                  std::vector<Eigen::AlignedBox3d> changed);
+        /** \brief The leaves the update constructor took over from the previous free space (0 for a fresh build). */
+        std::size_t reusedCells() const;
 
         const std::vector<Cell> &cells() const { return cells_; }
         /** \brief Indices of the free cells labelled with place \a place. */
@@ -77,6 +85,7 @@ namespace ompl_semantic
                                          int goalPlace, const std::function<double(int)> &placeCost) const;
 
     private:
+        void build(std::vector<std::shared_ptr<struct CollisionBody>> bodies);
         void subdivide(const Eigen::AlignedBox3d &box, int depth);
         void deriveBorders();
         const Scene &scene_;

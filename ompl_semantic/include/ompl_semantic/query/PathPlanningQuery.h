@@ -35,11 +35,18 @@ namespace ompl_semantic
         double minDepth = 0.0, maxDepth = 0.0;
         Eigen::Vector3d leadBody;  ///< the object's leading point (body frame)
         samplers::GoalOrientationSpec orientation;
+        /** \brief Half-widths of the region across the axis (metres), along lateralAxis and along into x
+            lateralAxis: the leading point may be anywhere in that rectangle around the axis (a `put` into a box
+            region). Zero (an insertion): on the axis. */
+        Eigen::Vector2d lateral = Eigen::Vector2d::Zero();
+        Eigen::Vector3d lateralAxis = Eigen::Vector3d::UnitX();  ///< unit, orthogonal to into
         double tolerance = 1e-3;  ///< position tolerance of isSatisfied (metres)
         double angleTolerance = 0.01;
 
         /** \brief Pose of the object with its leading point at \a depth and rotation \a q. */
         Eigen::Isometry3d pose(double depth, const Eigen::Quaterniond &q) const;
+        /** \brief Distance (metres) of a world point from the region's axis, beyond its lateral half-widths. */
+        double radialExcess(const Eigen::Vector3d &acrossAxis) const;
     };
 
     /** \brief The goal of an insertion: a GoalSampleableRegion that draws goal states at once (sample on the

@@ -1,0 +1,10 @@
+# The whole shape sorter (paper 4.3) as one task: the four insertions in a row, each object an obstacle once it
+# is in its hole, and its hole occupied for the rules of the next insertions.
+# Run: ompl-semantic task config/tasks/shape_sorter.yaml [--out DIR] [--json]
+scene: ../../scenes/shape_sorter/scene.yaml
+actions:
+  - {id: insert_o2, identity: insert, object: O2, reference: O1, constraints: [shape_aligned]}
+  - {id: insert_o3, identity: insert, object: O3, reference: O1, constraints: [shape_aligned]}
+  - {id: insert_o4, identity: insert, object: O4, reference: O1, constraints: [shape_aligned]}
+  - {id: insert_o5, identity: insert, object: O5, reference: O1, constraints: [shape_aligned]}
+planning: {strategy: GTO, planner: RRTConnect, time: 30, seed: 1}
