@@ -279,6 +279,9 @@ namespace ompl_semantic::datalog
         };
 
         void registerGeometry(KnowledgeBase &kb);
+
+        /** The error of a bad query or why() call: "WHAT in 'TEXT'". */
+        DatalogError queryError(const std::string &what, const std::string &text, const SourceLocation &loc = {"query"});
     }  // namespace detail
 
     struct KnowledgeBase::Impl
@@ -291,6 +294,7 @@ namespace ompl_semantic::datalog
         std::vector<std::string> importStack;
         std::map<std::string, detail::RelDecl> decls;
         std::vector<detail::RuleSrc> rules;
+        std::map<std::string, SourceLocation> ruleIds;  // where each rule id given in a file was written first
         std::vector<detail::ConstraintSrc> constraints;
         std::vector<detail::Restriction> restrictions;
         std::vector<NamedQuery> queries;
@@ -331,7 +335,10 @@ namespace ompl_semantic::datalog
         void loadText(const std::string &text, const std::string &name, const std::string &dir);
         void loadDocument(const YAML::Node &root, const std::string &raw, const std::string &file, const std::string &dir);
 
-        // Engine.cpp
+        /** "name(v1, v2)": the text of tuple \a t of \a r. */
+        std::string tupleText(const detail::Relation &r, std::uint32_t t) const;
+
+        // Pipeline.cpp (the stages are in Pipeline.h)
         void evaluate();
     };
 }  // namespace ompl_semantic::datalog

@@ -89,25 +89,38 @@ namespace ompl_semantic::datalog::detail
         return true;
     }
 
+    namespace
+    {
+        /** The probe of the open-addressing tables of (hash32 << 32 | id + 1) entries, shared by the relations' hash
+            sets and the indexes: from the home slot of \a h, linearly, the first slot that is empty or holds an
+            entry of the same hash32 whose tuple id \a same accepts. */
+        template <class Same>
+        inline std::size_t probe(const BigVector<std::uint64_t> &table, std::uint64_t h, Same same)
+        {
+            const std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
+            const std::size_t mask = table.size() - 1;
+            for (std::size_t pos = (h >> 32) & mask;; pos = (pos + 1) & mask)
+            {
+                const std::uint64_t e = table[pos];
+                if (e == 0 || (static_cast<std::uint32_t>(e >> 32) == h32 && same(static_cast<std::uint32_t>(e) - 1)))
+                    return pos;
+            }
+        }
+
+        /** The entry of a tuple id with hash \a h. */
+        inline std::uint64_t entry(std::uint64_t h, std::uint32_t id)
+        {
+            return (h >> 32 << 32) | (std::uint64_t(id) + 1);
+        }
+    }  // namespace
+
     std::uint32_t Relation::find(const std::uint32_t *t) const
     {
         if (table.empty())
             return NONE;
-        std::uint64_t h = hashTuple(t, arity);
-        std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
-        std::size_t mask = table.size() - 1;
-        for (std::size_t pos = (h >> 32) & mask;; pos = (pos + 1) & mask)
-        {
-            std::uint64_t e = table[pos];
-            if (e == 0)
-                return NONE;
-            if (static_cast<std::uint32_t>(e >> 32) == h32)
-            {
-                std::uint32_t id = static_cast<std::uint32_t>(e) - 1;
-                if (sameTuple(tuple(id), t, arity))
-                    return id;
-            }
-        }
+        const std::uint64_t e =
+            table[probe(table, hashTuple(t, arity), [&](std::uint32_t id) { return sameTuple(tuple(id), t, arity); })];
+        return e == 0 ? NONE : static_cast<std::uint32_t>(e) - 1;
     }
 
     namespace
@@ -153,20 +166,12 @@ namespace ompl_semantic::datalog::detail
 
     std::uint32_t Relation::insertHashed(const std::uint32_t *t, std::uint64_t h)
     {
-        std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
-        std::size_t mask = table.size() - 1;
-        std::size_t pos = (h >> 32) & mask;
-        for (;; pos = (pos + 1) & mask)
-        {
-            std::uint64_t e = table[pos];
-            if (e == 0)
-                break;
-            if (static_cast<std::uint32_t>(e >> 32) == h32 && sameTuple(tuple(static_cast<std::uint32_t>(e) - 1), t, arity))
-                return NONE;
-        }
+        const std::size_t pos = probe(table, h, [&](std::uint32_t id) { return sameTuple(tuple(id), t, arity); });
+        if (table[pos] != 0)
+            return NONE;
         std::uint32_t id = count++;
         data.insert(data.end(), t, t + arity);
-        table[pos] = (std::uint64_t(h32) << 32) | (std::uint64_t(id) + 1);
+        table[pos] = entry(h, id);
         return id;
     }
 
@@ -206,36 +211,20 @@ namespace ompl_semantic::datalog::detail
             if ((used + 1) * 2 > table.size())
                 grow(r);
             const std::uint32_t *tp = r.tuple(t);
-            std::uint64_t h = hashKeyOf(tp, cols);
-            std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
-            std::size_t mask = table.size() - 1;
-            std::size_t pos = (h >> 32) & mask;
-            for (;; pos = (pos + 1) & mask)
-            {
-                std::uint64_t e = table[pos];
-                if (e == 0)
-                {
-                    table[pos] = (std::uint64_t(h32) << 32) | (std::uint64_t(t) + 1);
-                    ++used;
-                    break;
-                }
-                if (static_cast<std::uint32_t>(e >> 32) != h32)
-                    continue;
-                std::uint32_t head = static_cast<std::uint32_t>(e) - 1;
+            const std::uint64_t h = hashKeyOf(tp, cols);
+            const std::size_t pos = probe(table, h, [&](std::uint32_t head) {
                 const std::uint32_t *hp = r.tuple(head);
-                bool same = true;
                 for (std::uint32_t c : cols)
                     if (hp[c] != tp[c])
-                    {
-                        same = false;
-                        break;
-                    }
-                if (!same)
-                    continue;
-                next[t] = head;
-                table[pos] = (std::uint64_t(h32) << 32) | (std::uint64_t(t) + 1);
-                break;
-            }
+                        return false;
+                return true;
+            });
+            // a new key starts a chain; a known key's chain gets t as its new head
+            if (table[pos] == 0)
+                ++used;
+            else
+                next[t] = static_cast<std::uint32_t>(table[pos]) - 1;
+            table[pos] = entry(h, t);
         }
         upTo = r.count;
     }
@@ -244,27 +233,13 @@ namespace ompl_semantic::datalog::detail
     {
         if (table.empty())
             return NONE;
-        std::uint64_t h = hashTuple(key, cols.size());
-        std::uint32_t h32 = static_cast<std::uint32_t>(h >> 32);
-        std::size_t mask = table.size() - 1;
-        for (std::size_t pos = (h >> 32) & mask;; pos = (pos + 1) & mask)
-        {
-            std::uint64_t e = table[pos];
-            if (e == 0)
-                return NONE;
-            if (static_cast<std::uint32_t>(e >> 32) != h32)
-                continue;
-            std::uint32_t head = static_cast<std::uint32_t>(e) - 1;
+        const std::uint64_t e = table[probe(table, hashTuple(key, cols.size()), [&](std::uint32_t head) {
             const std::uint32_t *hp = r.tuple(head);
-            bool same = true;
             for (std::size_t k = 0; k < cols.size(); ++k)
                 if (hp[cols[k]] != key[k])
-                {
-                    same = false;
-                    break;
-                }
-            if (same)
-                return head;
-        }
+                    return false;
+            return true;
+        })];
+        return e == 0 ? NONE : static_cast<std::uint32_t>(e) - 1;
     }
 }  // namespace ompl_semantic::datalog::detail

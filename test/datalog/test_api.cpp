@@ -207,6 +207,33 @@ TEST(KnowledgeBase, BlockScalarColumns)
                                          "found 's'");
 }
 
+// A rule id is unique across files: a second rule with the id of a loaded one is a located error that points at the
+// first. One entry with several clauses keeps its one id, and the ids the engine gives class and property axioms
+// are not checked.
+TEST(KnowledgeBase, DuplicateRuleIdsAcrossFilesAreLocatedErrors)
+{
+    KnowledgeBase kb;
+    kb.loadString("rules:\n  - id: r1\n    rule: p(?x) :- q(?x).\n", "first.yaml");
+    kb.loadString("facts:\n  - q(a)\nrules:\n  - id: r2\n    rule: p(?x) :- q(?x).\n  - id: r1\n"
+                  "    rule: \"p(?x) :- q(?x). p(?x) :- p(?x).\"\n",
+                  "second.yaml");
+    ASSERT_EQ(kb.diagnostics().size(), 1u) << dump(kb);
+    EXPECT_EQ(kb.diagnostics()[0].str(), "second.yaml:6:9: error: duplicate rule id 'r1': already the id of the rule at "
+                                         "first.yaml:2:9 (both rules would apply; give this one another id) [r1]");
+    EXPECT_NO_THROW(kb.evaluate());
+    EXPECT_FALSE(kb.evaluated());
+    EXPECT_TRUE(kb.hasErrors());
+    EXPECT_THROW(kb.throwIfErrors(), DatalogError);
+
+    KnowledgeBase ok;
+    ok.loadString("properties:\n  p: {inverse: q}\n  q: {inverse: p}\nfacts:\n  - p(a, b)\nrules:\n  - id: both\n"
+                  "    rule: \"r(?x) :- p(?x, _). r(?x) :- q(?x, _).\"\n",
+                  "ok.yaml");
+    ok.evaluate();
+    EXPECT_FALSE(ok.hasErrors()) << dump(ok);
+    EXPECT_EQ(ok.query("r(?x)").size(), 2u);
+}
+
 TEST(KnowledgeBase, MalformedInputsGiveDiagnosticsNotCrashes)
 {
     const char *inputs[] = {

@@ -1,0 +1,3 @@
+rules:
+  - id: reach_base
+    rule: reach(?x, ?y) :- edge(?x, ?y).
