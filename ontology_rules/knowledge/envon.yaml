@@ -155,6 +155,6 @@ rules:
     rule: border_of(?d, ?p) :- connects(?d, _, ?p).
 
 queries:
-  - id: fig10_container_place_of_penbox1
-    doc: The SPARQL query of Fig. 10 ("find the right place to insert Pen1", i.e. the container place of Penbox1).
-    query: "instance_of(?reference_geometry, Penbox), ?reference_geometry = penbox1, has_space_in_container(?reference_geometry, ?container_place), instance_of(?container_place, Place)"
+  - id: fig10_container_place_of_penbox
+    doc: The SPARQL query of Fig. 10 ("find the right place to insert Pen1", i.e. the container place of Penbox1), for every Penbox of the scene (the paper's has one, penbox1).
+    query: "instance_of(?reference_geometry, Penbox), has_space_in_container(?reference_geometry, ?container_place), instance_of(?container_place, Place)"

@@ -163,7 +163,7 @@ TEST(ShippedKnowledge, PenIntoPenbox)
     // Fig. 10: the container place of Penbox1
     const NamedQuery *fig10 = nullptr;
     for (const auto &q : kb.queries())
-        if (q.id == "fig10_container_place_of_penbox1")
+        if (q.id == "fig10_container_place_of_penbox")
             fig10 = &q;
     ASSERT_NE(fig10, nullptr);
     auto res = kb.query(fig10->text);
