@@ -6,7 +6,10 @@ are joined by campaign name: each DIR holds one sub-directory per campaign (CAMP
 as bench writes them). When several DIRs hold runs of one planner on one action, the last DIR given wins (a
 re-run at a longer limit replaces the earlier runs). Every figure is solve time only (Benchmark's "time REAL"); an unsolved run is counted at
 its own time limit, so a median of a planner that solved at most half its runs is a lower bound, and so is a
-speed-up over it (marked >=). Usage:
+speed-up over it (marked >=). The best stock planner has the lowest median; a tie goes to the one that solved
+more runs, then to the lower mean time (unsolved runs at their limit); planners still tied with it are counted
+beside its name. GTO's inner-planner and corridor steps are given as the median and the maximum over its runs.
+Usage:
 
     scripts/results_table.py DIR [DIR ...] > table.md
 """
@@ -68,13 +71,31 @@ def cell_time(runs):
     return med, censored
 
 
+def stock_rank(runs):
+    """What orders stock planners, best first: median time, then solved runs (more first), then mean time."""
+    return (cell_time(runs)[0], -sum(1 for s, *_ in runs if s), statistics.mean(t for _, t, *_ in runs))
+
+
+def best_stock(planners):
+    """(name, number of other stock planners ranked equal to it) of the best stock planner; (None, 0) if none."""
+    ranked = sorted((stock_rank(runs), name) for name, runs in planners.items() if not is_strategy(name))
+    if not ranked:
+        return None, 0
+    return ranked[0][1], sum(1 for rank, _ in ranked[1:] if rank == ranked[0][0])
+
+
+def steps_cell(runs, pick):
+    """GTO's inner-planner / corridor steps over its runs, reduced by pick (the median or the maximum)."""
+    return f"{pick([r[4][0] for r in runs]):g} / {pick([r[4][1] for r in runs]):g}"
+
+
 def main():
     data, oracle = load(sys.argv[1:])
     print("| campaign | action | GTO solved | GTO median (s) | x oracle | GTO median inner-planner / corridor steps "
-          "| GTO without corridor: solved, median (s) | GO solved (limit) | GO median (s) | best stock "
-          "planner | its solved (limit) | its median (s) | GTO speed-up over best stock | unsolved runs of the others: "
-          "out of time / stopped early |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| GTO max inner-planner / corridor steps | GTO without corridor: solved, median (s) | GO solved (limit) "
+          "| GO median (s) | best stock planner | its solved (limit) | its median (s) | GTO speed-up over best stock "
+          "| unsolved runs of the others: out of time / stopped early |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for campaign in sorted(data):
         for action in sorted(data[campaign]):
             planners = data[campaign][action]
@@ -83,18 +104,13 @@ def main():
             gto = planners["GTO"]
             gmed, gcens = cell_time(gto)
             gsolved = sum(1 for s, *_ in gto if s)
-            best, bmed, bcens = None, None, None
             out_of_time = early = 0
             for name, runs in planners.items():
                 if name == "GTO":
                     continue
                 out_of_time += sum(1 for *_, r, _ in runs if r == "time")
                 early += sum(1 for *_, r, _ in runs if r == "early")
-                if is_strategy(name):
-                    continue
-                med, cens = cell_time(runs)
-                if bmed is None or med < bmed:
-                    best, bmed, bcens = name, med, cens
+            best, tied = best_stock(planners)
             go = planners.get("GO")
             if go:
                 go_cell = f"{sum(1 for s, *_ in go if s)}/{len(go)} ({'/'.join(f'{lim:g}' for lim in sorted({r[2] for r in go}))} s)"
@@ -103,7 +119,7 @@ def main():
                 go_cell, go_med = "-", "-"
             o = oracle.get((campaign, action))
             xo = f"{gmed / o:.1f}" if o else "-"
-            steps = (f"{statistics.median(r[4][0] for r in gto):g} / {statistics.median(r[4][1] for r in gto):g}")
+            steps = f"{steps_cell(gto, statistics.median)} | {steps_cell(gto, max)}"
             nc = planners.get("GTO_no_corridor")
             nc_cell = f"{sum(1 for s, *_ in nc if s)}/{len(nc)}, {cell_time(nc)[0]:.3f}" if nc else "-"
             head = f"| {campaign} | {action} | {gsolved}/{len(gto)} | {gmed:.4f} | {xo} | {steps} | {nc_cell} | {go_cell} | {go_med}"
@@ -111,10 +127,12 @@ def main():
                 print(f"{head} | - | - | - | - | - |")
                 continue
             runs = planners[best]
+            bmed, bcens = cell_time(runs)
             bsolved = sum(1 for s, *_ in runs if s)
             limits = sorted({r[2] for r in runs})
             speed = ("≥" if bcens and not gcens else "") + f"{bmed / gmed:.0f}"
-            print(f"{head} | {best} | {bsolved}/{len(runs)} "
+            name = f"{best} (tied with {tied})" if tied else best
+            print(f"{head} | {name} | {bsolved}/{len(runs)} "
                   f"({'/'.join(f'{lim:g}' for lim in limits)} s) | {bmed:.3f} | {speed} | {out_of_time} / {early} |")
 
 
