@@ -9,6 +9,8 @@
 #include "Commands.h"
 #include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/experiments/Campaign.h"
+#include "ompl_semantic/experiments/CampaignMerge.h"
+#include "ompl_semantic/experiments/CampaignRunner.h"
 #include "ompl_semantic/planners/StopRequest.h"
 
 namespace ompl_semantic::cli
