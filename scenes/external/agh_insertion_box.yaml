@@ -1,6 +1,6 @@
 # AGH CEAI scene_props insertion board (Apache-2.0): a 60 x 240 x 50 mm box with four shaped through holes and
-# the four prism pegs, meshes used in place from /work/shared/external/agh-ceai-scene_props (not copied; STL in
-# millimetres, hence scale 0.001). Units: metres, radians, quaternions [w, x, y, z].
+# the four prism pegs, meshes used in place from <repository>/../shared/external/agh-ceai-scene_props (not
+# copied; STL in millimetres, hence scale 0.001). Units: metres, radians, quaternions [w, x, y, z].
 #
 # Nothing is measured by hand: `holes: detect` finds the 4-, 6-, 8- and 12-gon holes (hole1..hole4 along y,
 # at y = -90, -30, 30, 90 mm), each peg's axis, section, shape, leading face and symmetric vector are inferred

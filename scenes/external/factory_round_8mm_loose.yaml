@@ -1,5 +1,5 @@
 # NVIDIA Factory round 8 mm peg and hole (Isaac Gym Envs, BSD-3-Clause), meshes used in place from
-# /work/shared/external/isaacgymenvs-factory (not copied). Units: metres, radians, quaternions [w, x, y, z].
+# <repository>/../shared/external/isaacgymenvs-factory (not copied). Units: metres, radians, quaternions [w, x, y, z].
 #
 # Nothing is measured by hand: the socket's hole is detected in its mesh (a through hole, diameter 8.1 mm per
 # factory_asset_info_insertion.yaml), the peg's axis, section (diameter 7.986 mm), leading face and symmetric
