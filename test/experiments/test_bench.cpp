@@ -90,6 +90,13 @@ TEST(Bench, TinyCampaignWritesEveryOutput)
         << summary.str();
     EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| RRTConnect \\| 0/2 \\|([^|]*\\|){5} 2 / 0 / 0 \\| - \\|")))
         << summary.str();
+    // Beside the medians, the most steps of one run: G's one inner-planner step, GTO's none.
+    EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| G \\| 0/2 \\|([^|]*\\|){6} 1\\.0 / 0\\.0 \\| 1 / 0 \\|")))
+        << summary.str();
+    EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| GTO \\| 2/2 \\|([^|]*\\|){6} 0\\.0 / 0\\.0 \\| 0 / 0 \\|")))
+        << summary.str();
+    EXPECT_TRUE(std::regex_search(summary.str(), std::regex("\\| RRTConnect \\| 0/2 \\|([^|]*\\|){6} - \\| - \\|")))
+        << summary.str();
     EXPECT_TRUE(std::regex_search(summary.str(), std::regex("Oracle .* validated in"))) << summary.str();
     // One row per run, with the run properties as columns.
     FILE *p = popen(("sqlite3 '" + out + "/results.db' 'select count(*), count(samples), count(collision_checks) from runs'").c_str(), "r");
@@ -104,6 +111,30 @@ TEST(Bench, TinyCampaignWritesEveryOutput)
     counts = fgets(buf.data(), buf.size(), p) ? buf.data() : "";
     pclose(p);
     EXPECT_EQ(counts, "6|1\n");
+}
+
+TEST(Bench, SummaryNamesTheSceneAsTheCampaignFileDoes)
+{
+    // A campaign file that names its scene relative to itself: the summary gives that name, never the absolute
+    // path the scene was loaded from (a summary is committed, and must not name the machine that wrote it).
+    const fs::path dir = scratch() / "files";
+    fs::create_directories(dir);
+    const fs::path scene = fs::path(OMPL_SEMANTIC_SOURCE_DIR) / "scenes/shape_sorter/scene.yaml";
+    const std::string named = fs::relative(scene, dir).string();
+    ASSERT_TRUE(fs::path(named).is_relative()) << named;
+    std::string text = campaign("    - {strategy: GTO}\n");
+    text.replace(text.find("scene: ") + 7, text.find('\n') - 7, named);
+    const std::string file = write("relative_scene.yaml", text);
+    const std::string out = (scratch() / "bench_relative_scene").string();
+    fs::remove_all(out);
+    const CliRun r = cli("bench " + file + " --runs 1 --out " + out + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream in(fs::path(out) / "summary.md");
+    std::stringstream summary;
+    summary << in.rdbuf();
+    EXPECT_NE(summary.str().find("\nScene `" + named + "` (as the campaign file names it), "), std::string::npos)
+        << summary.str();
+    EXPECT_FALSE(std::regex_search(summary.str(), std::regex("Scene `/"))) << summary.str();
 }
 
 TEST(Bench, UnknownParameterIsLocatedAndNamesTheKnownOnes)
