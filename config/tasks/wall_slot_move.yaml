@@ -9,3 +9,15 @@ actions:
     object: bar
     pose: {position: [0.15, 0.0, 0.1], orientation: [0.7071067811865476, 0.0, 0.0, 0.7071067811865476]}
 planning: {strategy: GTO, planner: RRTConnect, time: 30, seed: 1}
+# As a campaign: GTO against stock planners on the same query (docs/results/2026-12-17-tasks.md).
+campaign:
+  runs: 10
+  time: 5
+  seed: 1
+  planners:
+    - {strategy: GTO}
+    - {strategy: GO}
+    - {planner: RRTConnect}
+    - {planner: KPIECE1}
+    - {planner: BKPIECE1}
+    - {name: PRM_bridge, planner: PRM, valid_state_sampler: bridge_test}
