@@ -17,3 +17,11 @@ set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600 LABELS "consum
 # The README's C++ blocks are the examples' files, character for character.
 add_test(NAME readme_shows_the_examples
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_examples.cmake)
+
+# The README's output blocks are what the CLI prints (readme_outputs.cmake): examples are run, not typed.
+if(TARGET ompl-semantic)
+    add_test(NAME readme_shows_the_cli_output
+        COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLI=$<TARGET_FILE:ompl-semantic>
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_outputs.cmake)
+    set_tests_properties(readme_shows_the_cli_output PROPERTIES TIMEOUT 600)
+endif()

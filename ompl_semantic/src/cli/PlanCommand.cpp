@@ -33,6 +33,182 @@ namespace ompl_semantic::cli
             bool verbose = false;
             std::vector<std::string> params;
         } opt;
+
+        /** What the run uses: the command line's choices over the experiment's. */
+        struct PlanSettings
+        {
+            std::uint32_t seed = 0;
+            std::string strategy, inner;
+            double timeLimit = 0.0;
+        };
+
+        /** The phases of the whole time a user waits (seconds, wall clock): what `--json` reports as "phases". */
+        struct Phases
+        {
+            double model = 0.0, knowledge = 0.0, query = 0.0, setup = 0.0, solve = 0.0, revalidation = 0.0, total = 0.0;
+        };
+
+        /** The solve's outcome and its path, re-validated at ten times the planning resolution. */
+        struct PlanOutcome
+        {
+            ompl::base::PlannerStatus status;
+            bool solved = false;
+            std::string pathFile;
+            double length = 0.0;
+            bool revalidated = false;
+            std::string revalidationProblem;
+            std::size_t states = 0;
+        };
+
+        /** Seconds of wall clock since the start, or since the previous lap. */
+        class Stopwatch
+        {
+        public:
+            double lap()
+            {
+                const auto now = std::chrono::steady_clock::now();
+                const double s = std::chrono::duration<double>(now - last_).count();
+                last_ = now;
+                return s;
+            }
+            double total() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+        private:
+            std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+        };
+
+        /** The seed (set at once: it must precede every RNG the process creates, or runs are not reproducible),
+            the action index, the strategy, the inner planner (which must exist) and the time limit. */
+        PlanSettings resolveSettings(const Experiment &exp)
+        {
+            PlanSettings run;
+            run.seed = opt.seed >= 0 ? static_cast<std::uint32_t>(opt.seed) : exp.seed;
+            ompl::RNG::setSeed(run.seed);
+            if (opt.action < 1 || opt.action > static_cast<int>(exp.actions.size()))
+                throw InputError({exp.file}, "--action " + std::to_string(opt.action) + ": the experiment has " +
+                                                 std::to_string(exp.actions.size()) + " action(s)");
+            run.strategy = opt.strategy.empty() ? exp.strategy : opt.strategy;
+            run.inner = opt.planner.empty() ? exp.planner : opt.planner;
+            run.timeLimit = opt.time > 0 ? opt.time : exp.time;
+            if (!plannerRegistry().count(run.inner))
+            {
+                try
+                {
+                    allocatePlanner(run.inner, nullptr);
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    throw InputError({exp.file}, e.what());
+                }
+            }
+            return run;
+        }
+
+        /** Each `--param NAME=VALUE`, which must name a declared parameter of the strategy. */
+        void setParams(MultiLevelPlanner &planner, const std::string &strategy)
+        {
+            for (const auto &p : opt.params)
+            {
+                const auto eq = p.find('=');
+                if (eq == std::string::npos || !planner.params().hasParam(p.substr(0, eq)))
+                {
+                    std::vector<std::string> names;
+                    planner.params().getParamNames(names);
+                    std::string known;
+                    for (const auto &n : names)
+                        known += (known.empty() ? "" : ", ") + n;
+                    throw InputError({"--param"}, "'" + p + "': not NAME=VALUE with a parameter of " + strategy + " (known: " + known + ")");
+                }
+                if (!planner.params().setParam(p.substr(0, eq), p.substr(eq + 1)))
+                    throw InputError({"--param"}, "'" + p + "': value rejected by " + strategy);
+            }
+        }
+
+        /** A solved path is written to `--out`, and called solved only once re-validated at ten times the
+            planning resolution by the discrete, conservative checker (independent of the validator that found it). */
+        void keepPath(const Environment &env, const ActionSpec &action, const PathPlanningQuery &query,
+                      const PlanSettings &run, PlanOutcome &outcome, Phases &phases)
+        {
+            auto path = std::static_pointer_cast<ompl::geometric::PathGeometric>(query.getSolutionPath());
+            outcome.length = path->length();
+            outcome.states = path->getStateCount();
+            const PathRevalidation check = revalidatePath(env, action.object, *path, env.motionResolution() / 10.0);
+            outcome.revalidated = check.valid;
+            outcome.revalidationProblem = check.problem;
+            phases.revalidation = check.seconds;
+            std::filesystem::create_directories(opt.out);
+            outcome.pathFile =
+                (std::filesystem::path(opt.out) / (action.id + "_" + run.strategy + "_" + std::to_string(run.seed) + ".path")).string();
+            std::ofstream out(outcome.pathFile);
+            path->printAsMatrix(out);
+            if (!outcome.revalidated)
+                outcome.solved = false;
+        }
+
+        /** A run property, "0" when the planner did not record it. */
+        std::string property(const MultiLevelPlanner &planner, const std::string &key)
+        {
+            const auto &props = planner.runProperties();
+            auto it = props.find(key);
+            return it == props.end() ? "0" : it->second;
+        }
+
+        void printJson(const ActionSpec &action, const PlanSettings &run, const PathPlanningQuery &query,
+                       const MultiLevelPlanner &planner, const PlanOutcome &outcome, const Phases &phases)
+        {
+            nlohmann::json j;
+            j["action"] = action.id;
+            j["strategy"] = run.strategy;
+            j["planner"] = run.inner;
+            j["seed"] = run.seed;
+            j["solved"] = outcome.solved;
+            j["status"] = outcome.status.asString();
+            j["revalidated"] = outcome.revalidated;
+            j["revalidation_time"] = phases.revalidation;
+            if (!outcome.revalidationProblem.empty())
+                j["revalidation_problem"] = outcome.revalidationProblem;
+            j["time"] = phases.solve;
+            j["samples"] = std::stoull(property(planner, "samples INTEGER"));
+            j["collision_checks"] = std::stoull(property(planner, "collision checks INTEGER"));
+            j["path_length"] = outcome.length;
+            j["path_states"] = outcome.states;
+            j["path_file"] = outcome.pathFile;
+            j["goal_place"] = planner.usedGoalPlace().empty() ? query.goalPlace : planner.usedGoalPlace();
+            j["steps"] = planner.stepReports();
+            j["properties"] = planner.runProperties();
+            // Everything from reading the scene to the re-validated path, phase by phase; `time` is solve only.
+            j["phases"] = {{"model", phases.model},         {"knowledge", phases.knowledge}, {"query", phases.query},
+                           {"planner_setup", phases.setup}, {"solve", phases.solve},         {"revalidation", phases.revalidation},
+                           {"total", phases.total}};
+            std::cout << j.dump(2) << "\n";
+        }
+
+        void printText(const ActionSpec &action, const PlanSettings &run, const PathPlanningQuery &query,
+                       const MultiLevelPlanner &planner, const PlanOutcome &outcome, const Phases &phases)
+        {
+            std::printf("action %s: %s %s into %s, goal place %s, strategy %s (inner %s), seed %u\n", action.id.c_str(),
+                        action.identity.c_str(), action.object.c_str(), action.reference.c_str(), query.goalPlace.c_str(),
+                        run.strategy.c_str(), run.inner.c_str(), run.seed);
+            for (const auto &c : query.constraints)
+                std::printf("  constraint %s on %s: [%.3f, %.3f, %.3f]\n", c.relation.c_str(), c.element.c_str(),
+                            c.worldVector.x(), c.worldVector.y(), c.worldVector.z());
+            for (const auto &s : planner.stepReports())
+                std::printf("  %s\n", s.c_str());
+            if (query.candidates.size() > 1)
+                std::printf("  goal place used: %s (of %zu candidates)\n",
+                            planner.usedGoalPlace().empty() ? "none" : planner.usedGoalPlace().c_str(), query.candidates.size());
+            std::printf("%s in %.3f s: %s samples, %s collision checks", outcome.solved ? "solved" : "NOT solved", phases.solve,
+                        property(planner, "samples INTEGER").c_str(), property(planner, "collision checks INTEGER").c_str());
+            if (!outcome.pathFile.empty())
+                std::printf(", path length %.4f, %zu states, re-validated at 10x resolution: %s, written to %s", outcome.length,
+                            outcome.states, outcome.revalidated ? "ok" : ("FAILED: " + outcome.revalidationProblem).c_str(),
+                            outcome.pathFile.c_str());
+            std::printf("\n");
+            std::printf("wall clock %.3f s: model %.3f, knowledge %.3f, query %.3f, planner setup %.3f, solve %.3f, "
+                        "re-validation %.3f\n",
+                        phases.total, phases.model, phases.knowledge, phases.query, phases.setup, phases.solve,
+                        phases.revalidation);
+        }
     }  // namespace
 
     void addPlanCommand(CLI::App &app)
@@ -54,153 +230,39 @@ namespace ompl_semantic::cli
     {
         ompl::msg::setLogLevel(opt.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
         const Experiment exp = loadExperiment(opt.experiment);
-        const std::uint32_t seed = opt.seed >= 0 ? static_cast<std::uint32_t>(opt.seed) : exp.seed;
-        // Must precede every RNG the process creates, or runs are not reproducible.
-        ompl::RNG::setSeed(seed);
-        if (opt.action < 1 || opt.action > static_cast<int>(exp.actions.size()))
-            throw InputError({exp.file}, "--action " + std::to_string(opt.action) + ": the experiment has " +
-                                             std::to_string(exp.actions.size()) + " action(s)");
+        const PlanSettings run = resolveSettings(exp);
         const ActionSpec &action = exp.actions[opt.action - 1];
-        const std::string strategy = opt.strategy.empty() ? exp.strategy : opt.strategy;
-        const std::string inner = opt.planner.empty() ? exp.planner : opt.planner;
-        const double timeLimit = opt.time > 0 ? opt.time : exp.time;
-        if (!plannerRegistry().count(inner))
-        {
-            try
-            {
-                allocatePlanner(inner, nullptr);
-            }
-            catch (const std::invalid_argument &e)
-            {
-                throw InputError({exp.file}, e.what());
-            }
-        }
 
-        // The phases of the whole time a user waits (seconds, wall clock): what `--json` reports as "phases".
-        const auto wait0 = std::chrono::steady_clock::now();
-        auto lap = [last = wait0]() mutable {
-            const auto now = std::chrono::steady_clock::now();
-            const double s = std::chrono::duration<double>(now - last).count();
-            last = now;
-            return s;
-        };
+        Stopwatch clock;
+        Phases phases;
         std::shared_ptr<const Environment> env = Environment::load(exp.scenePath);
-        const double modelTime = lap();
+        phases.model = clock.lap();
         const datalog::KnowledgeBase kb = buildKnowledge(*env, exp.actions, exp.knowledge);
-        const double knowledgeTime = lap();
+        phases.knowledge = clock.lap();
         auto si = makeSpaceInformation(*env, action.object);
         QueryConstructor ppqc(*env, kb);
-        PathPlanningQueryPtr query = ppqc.construct(action, si, seed);
-        const double queryTime = lap();
+        PathPlanningQueryPtr query = ppqc.construct(action, si, run.seed);
+        phases.query = clock.lap();
 
-        auto planner = std::make_shared<MultiLevelPlanner>(si, env, strategy, strategyOptions(strategy));
-        planner->setInnerPlanner(inner);
-        for (const auto &p : opt.params)
-        {
-            const auto eq = p.find('=');
-            if (eq == std::string::npos || !planner->params().hasParam(p.substr(0, eq)))
-            {
-                std::vector<std::string> names;
-                planner->params().getParamNames(names);
-                std::string known;
-                for (const auto &n : names)
-                    known += (known.empty() ? "" : ", ") + n;
-                throw InputError({"--param"}, "'" + p + "': not NAME=VALUE with a parameter of " + strategy + " (known: " + known + ")");
-            }
-            if (!planner->params().setParam(p.substr(0, eq), p.substr(eq + 1)))
-                throw InputError({"--param"}, "'" + p + "': value rejected by " + strategy);
-        }
+        auto planner = std::make_shared<MultiLevelPlanner>(si, env, run.strategy, strategyOptions(run.strategy));
+        planner->setInnerPlanner(run.inner);
+        setParams(*planner, run.strategy);
         planner->setProblemDefinition(query);
-        planner->setTimeLimit(timeLimit);  // the topological strategies share it among several goal places
+        planner->setTimeLimit(run.timeLimit);  // the topological strategies share it among several goal places
         planner->setup();
-        const double setupTime = lap();
+        phases.setup = clock.lap();
         const auto t0 = std::chrono::steady_clock::now();
-        const ompl::base::PlannerStatus status = planner->solve(ompl::base::timedPlannerTerminationCondition(timeLimit));
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-
-        // Re-validate the path at ten times the planning resolution before calling it solved.
-        std::string pathFile;
-        double length = 0.0;
-        bool revalidated = false;
-        std::string revalidationProblem;
-        double revalidationTime = 0.0;
-        std::size_t states = 0;
-        if (solved)
-        {
-            auto path = std::static_pointer_cast<ompl::geometric::PathGeometric>(query->getSolutionPath());
-            length = path->length();
-            states = path->getStateCount();
-            // Independent of the validator that found the path: the discrete, conservative one at 10x resolution.
-            const PathRevalidation check = revalidatePath(*env, action.object, *path, env->motionResolution() / 10.0);
-            revalidated = check.valid;
-            revalidationProblem = check.problem;
-            revalidationTime = check.seconds;
-            std::filesystem::create_directories(opt.out);
-            pathFile = (std::filesystem::path(opt.out) / (action.id + "_" + strategy + "_" + std::to_string(seed) + ".path")).string();
-            std::ofstream out(pathFile);
-            path->printAsMatrix(out);
-            if (!revalidated)
-                solved = false;
-        }
-        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - wait0).count();
-        const auto &props = planner->runProperties();
-        auto prop = [&](const std::string &k) -> std::string {
-            auto it = props.find(k);
-            return it == props.end() ? "0" : it->second;
-        };
+        PlanOutcome outcome;
+        outcome.status = planner->solve(ompl::base::timedPlannerTerminationCondition(run.timeLimit));
+        phases.solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        outcome.solved = outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        if (outcome.solved)
+            keepPath(*env, action, *query, run, outcome, phases);
+        phases.total = clock.total();
         if (opt.json)
-        {
-            nlohmann::json j;
-            j["action"] = action.id;
-            j["strategy"] = strategy;
-            j["planner"] = inner;
-            j["seed"] = seed;
-            j["solved"] = solved;
-            j["status"] = status.asString();
-            j["revalidated"] = revalidated;
-            j["revalidation_time"] = revalidationTime;
-            if (!revalidationProblem.empty())
-                j["revalidation_problem"] = revalidationProblem;
-            j["time"] = elapsed;
-            j["samples"] = std::stoull(prop("samples INTEGER"));
-            j["collision_checks"] = std::stoull(prop("collision checks INTEGER"));
-            j["path_length"] = length;
-            j["path_states"] = states;
-            j["path_file"] = pathFile;
-            j["goal_place"] = planner->usedGoalPlace().empty() ? query->goalPlace : planner->usedGoalPlace();
-            j["steps"] = planner->stepReports();
-            j["properties"] = props;
-            // Everything from reading the scene to the re-validated path, phase by phase; `time` is solve only.
-            j["phases"] = {{"model", modelTime},         {"knowledge", knowledgeTime}, {"query", queryTime},
-                           {"planner_setup", setupTime}, {"solve", elapsed},           {"revalidation", revalidationTime},
-                           {"total", total}};
-            std::cout << j.dump(2) << "\n";
-        }
+            printJson(action, run, *query, *planner, outcome, phases);
         else
-        {
-            std::printf("action %s: %s %s into %s, goal place %s, strategy %s (inner %s), seed %u\n", action.id.c_str(),
-                        action.identity.c_str(), action.object.c_str(), action.reference.c_str(), query->goalPlace.c_str(),
-                        strategy.c_str(), inner.c_str(), seed);
-            for (const auto &c : query->constraints)
-                std::printf("  constraint %s on %s: [%.3f, %.3f, %.3f]\n", c.relation.c_str(), c.element.c_str(),
-                            c.worldVector.x(), c.worldVector.y(), c.worldVector.z());
-            for (const auto &s : planner->stepReports())
-                std::printf("  %s\n", s.c_str());
-            if (query->candidates.size() > 1)
-                std::printf("  goal place used: %s (of %zu candidates)\n",
-                            planner->usedGoalPlace().empty() ? "none" : planner->usedGoalPlace().c_str(),
-                            query->candidates.size());
-            std::printf("%s in %.3f s: %s samples, %s collision checks", solved ? "solved" : "NOT solved", elapsed,
-                        prop("samples INTEGER").c_str(), prop("collision checks INTEGER").c_str());
-            if (!pathFile.empty())
-                std::printf(", path length %.4f, %zu states, re-validated at 10x resolution: %s, written to %s", length,
-                            states, revalidated ? "ok" : ("FAILED: " + revalidationProblem).c_str(), pathFile.c_str());
-            std::printf("\n");
-            std::printf("wall clock %.3f s: model %.3f, knowledge %.3f, query %.3f, planner setup %.3f, solve %.3f, "
-                        "re-validation %.3f\n",
-                        total, modelTime, knowledgeTime, queryTime, setupTime, elapsed, revalidationTime);
-        }
-        return solved ? 0 : 1;
+            printText(action, run, *query, *planner, outcome, phases);
+        return outcome.solved ? 0 : 1;
     }
 }  // namespace ompl_semantic::cli

@@ -22,6 +22,16 @@ namespace ompl_semantic::cli
         bool asJson = false;
         bool noShipped = false;
 
+        /** The files of the command line, sorted by kind: experiments (each with its scene's environment), scenes,
+            knowledge files (an experiment's own come after it). */
+        struct QueryInputs
+        {
+            std::vector<std::unique_ptr<Environment>> envs;
+            std::vector<Experiment> experiments;
+            std::vector<std::string> knowledgeFiles;
+            std::vector<std::size_t> experimentEnv;  // the environment of each experiment
+        };
+
         nlohmann::json proofJson(const datalog::ProofNode &n)
         {
             nlohmann::json j = {{"fact", n.fact}, {"rule", n.ruleId}, {"location", n.location.str()}};
@@ -34,91 +44,81 @@ namespace ompl_semantic::cli
                 j["truncated"] = true;
             return j;
         }
-    }  // namespace
 
-    void addQueryCommand(CLI::App &app)
-    {
-        CLI::App *cmd = app.add_subcommand("query", "Evaluate the knowledge of scene, experiment or knowledge files; answer queries, explain facts");
-        cmd->add_option("files", files, "scene, experiment or knowledge files (YAML)")->required();
-        cmd->add_option("--ask", asks, "a query atom or conjunction, e.g. 'goal_place(?a, ?p)'");
-        cmd->add_option("--why", whys, "a ground fact to explain, e.g. 'goal_place(insert_pen, P2)'");
-        cmd->add_flag("--json", asJson, "print one JSON object");
-        cmd->add_flag("--no-shipped", noShipped, "do not load the shipped ontology (plain knowledge files only)");
-    }
-
-    int runQuery()
-    {
-        datalog::KnowledgeBase kb;
-        std::vector<std::unique_ptr<Environment>> envs;
-        std::vector<Experiment> experiments;
-        std::vector<std::string> knowledgeFiles;
-        std::vector<std::size_t> experimentEnv;  // the environment of each experiment
-        for (const auto &f : files)
+        /** Each file is an experiment (it has `actions` or `scene`), a scene (`bodies` or `workspace`), or else
+            knowledge. */
+        QueryInputs readInputs()
         {
-            YAML::Node root;
+            QueryInputs in;
+            for (const auto &f : files)
+            {
+                YAML::Node root;
+                try
+                {
+                    root = loadYamlFile(f);
+                }
+                catch (const InputError &e)
+                {
+                    // A knowledge file with a YAML syntax error is reported by the knowledge loader, with the others.
+                    if (e.problem().rfind("YAML syntax error", 0) != 0)
+                        throw;
+                }
+                if (root.IsMap() && (root["actions"] || root["scene"]))
+                {
+                    in.experiments.push_back(loadExperiment(f));
+                    in.envs.push_back(Environment::load(in.experiments.back().scenePath));
+                    in.experimentEnv.push_back(in.envs.size() - 1);
+                    for (const auto &k : in.experiments.back().knowledge)
+                        in.knowledgeFiles.push_back(k);
+                }
+                else if (root.IsMap() && (root["bodies"] || root["workspace"]))
+                    in.envs.push_back(Environment::load(f));
+                else
+                    in.knowledgeFiles.push_back(f);
+            }
+            return in;
+        }
+
+        /** The shipped ontology (unless --no-shipped), the knowledge files, the facts of every scene and action;
+            evaluated. False (with the diagnostics on stderr) if the knowledge has errors. */
+        bool evaluateKnowledge(const QueryInputs &in, datalog::KnowledgeBase &kb)
+        {
+            if (!noShipped)
+                checkUserRuleIds(in.knowledgeFiles);
+            if (!noShipped)
+                kb.loadFile((std::filesystem::path(datalog::shippedKnowledgeDir()) / "all.yaml").string());
+            for (const auto &k : in.knowledgeFiles)
+                kb.loadFile(k);
+            for (const auto &e : in.envs)
+                emitSceneFacts(*e, kb);
+            for (std::size_t i = 0; i < in.experiments.size(); ++i)
+                for (const auto &a : in.experiments[i].actions)
+                {
+                    emitActionFacts(a, kb);
+                    emitTopologicalCosts(*in.envs[in.experimentEnv[i]], a, kb);
+                }
             try
             {
-                root = loadYamlFile(f);
+                kb.evaluate();
             }
-            catch (const InputError &e)
+            catch (const datalog::DatalogError &)
             {
-                // A knowledge file with a YAML syntax error is reported by the knowledge loader, with the others.
-                if (e.problem().rfind("YAML syntax error", 0) != 0)
-                    throw;
+                // The derived-fact limit: the diagnostic is also in kb.diagnostics(), printed below.
             }
-            if (root.IsMap() && (root["actions"] || root["scene"]))
+            bool errors = !kb.evaluated();
+            for (const auto &d : kb.diagnostics())
             {
-                experiments.push_back(loadExperiment(f));
-                envs.push_back(Environment::load(experiments.back().scenePath));
-                experimentEnv.push_back(envs.size() - 1);
-                for (const auto &k : experiments.back().knowledge)
-                    knowledgeFiles.push_back(k);
+                std::cerr << d.str() << "\n";
+                errors = errors || d.severity == datalog::Diagnostic::Severity::Error;
             }
-            else if (root.IsMap() && (root["bodies"] || root["workspace"]))
-                envs.push_back(Environment::load(f));
-            else
-                knowledgeFiles.push_back(f);
+            return !errors;
         }
-        if (!noShipped)
-            checkUserRuleIds(knowledgeFiles);
-        if (!noShipped)
-            kb.loadFile((std::filesystem::path(datalog::shippedKnowledgeDir()) / "all.yaml").string());
-        for (const auto &k : knowledgeFiles)
-            kb.loadFile(k);
-        for (const auto &e : envs)
-            emitSceneFacts(*e, kb);
-        for (std::size_t i = 0; i < experiments.size(); ++i)
-            for (const auto &a : experiments[i].actions)
-            {
-                emitActionFacts(a, kb);
-                emitTopologicalCosts(*envs[experimentEnv[i]], a, kb);
-            }
-        try
+
+        /** The answers of \a queries, one line each as `?x = value, ?y = value` (or `true`) unless --json. */
+        nlohmann::json answerQueries(const datalog::KnowledgeBase &kb, const std::vector<std::string> &queries)
         {
-            kb.evaluate();
-        }
-        catch (const datalog::DatalogError &)
-        {
-            // The derived-fact limit: the diagnostic is also in kb.diagnostics(), printed below.
-        }
-        bool errors = !kb.evaluated();
-        for (const auto &d : kb.diagnostics())
-        {
-            std::cerr << d.str() << "\n";
-            errors = errors || d.severity == datalog::Diagnostic::Severity::Error;
-        }
-        if (errors)
-            return 2;
-        nlohmann::json j;
-        j["derived_facts"] = kb.derivedFactCount();
-        j["answers"] = nlohmann::json::object();
-        auto askAll = asks;
-        if (askAll.empty() && whys.empty())
-            for (const auto &q : kb.queries())
-                askAll.push_back(q.text);
-        try
-        {
-            for (const auto &a : askAll)
+            nlohmann::json answers = nlohmann::json::object();
+            for (const auto &a : queries)
             {
                 nlohmann::json list = nlohmann::json::array();
                 for (const auto &answer : kb.query(a))
@@ -134,39 +134,55 @@ namespace ompl_semantic::cli
                         std::cout << (line.empty() ? "true" : line) << "\n";
                     list.push_back(ja);
                 }
-                j["answers"][a] = list;
+                answers[a] = list;
             }
-            // The order in which the query constructor tries the goal places of each action (goal_rank).
+            return answers;
+        }
+
+        /** The order in which the query constructor tries the goal places of \a action (goal_rank, smallest cost
+            first; a place ranked twice counts with its smallest cost); printed as `goal ranking of ACTION: 1. P5
+            (0.2138), 2. ...` when there are several, unless --json. */
+        nlohmann::json rankGoals(const datalog::KnowledgeBase &kb, const ActionSpec &action)
+        {
+            std::map<std::string, double> best;
+            for (const auto &r : kb.query("goal_rank(" + action.id + ", ?p, ?c)"))
+            {
+                auto it = best.emplace(r[0].second.str(), r[1].second.number()).first;
+                it->second = std::min(it->second, r[1].second.number());
+            }
+            std::vector<std::pair<double, std::string>> ranked;
+            for (const auto &[place, cost] : best)
+                ranked.push_back({cost, place});
+            std::sort(ranked.begin(), ranked.end());
+            nlohmann::json list = nlohmann::json::array();
+            std::string line;
+            for (std::size_t k = 0; k < ranked.size(); ++k)
+            {
+                list.push_back({{"place", ranked[k].second}, {"cost", ranked[k].first}});
+                char buf[64];
+                std::snprintf(buf, sizeof buf, "%.4g", ranked[k].first);
+                line += (line.empty() ? "" : ", ") + std::to_string(k + 1) + ". " + ranked[k].second + " (" + buf + ")";
+            }
+            if (!asJson && ranked.size() > 1)
+                std::cout << "goal ranking of " << action.id << ": " << line << "\n";
+            return list;
+        }
+
+        /** The answers (the files' declared queries when neither --ask nor --why is given, then the goal ranking of
+            every action), and the proof of each --why. \throws datalog::DatalogError on a bad query or fact. */
+        void answer(const datalog::KnowledgeBase &kb, const QueryInputs &in, nlohmann::json &j)
+        {
+            auto askAll = asks;
+            if (askAll.empty() && whys.empty())
+                for (const auto &q : kb.queries())
+                    askAll.push_back(q.text);
+            j["answers"] = answerQueries(kb, askAll);
             if (asks.empty() && whys.empty() && !noShipped)
             {
                 j["goal_ranking"] = nlohmann::json::object();
-                for (const auto &e : experiments)
+                for (const auto &e : in.experiments)
                     for (const auto &a : e.actions)
-                    {
-                        std::map<std::string, double> best;  // a place ranked twice counts with its smallest cost
-                        for (const auto &r : kb.query("goal_rank(" + a.id + ", ?p, ?c)"))
-                        {
-                            auto it = best.emplace(r[0].second.str(), r[1].second.number()).first;
-                            it->second = std::min(it->second, r[1].second.number());
-                        }
-                        std::vector<std::pair<double, std::string>> ranked;
-                        for (const auto &[place, cost] : best)
-                            ranked.push_back({cost, place});
-                        std::sort(ranked.begin(), ranked.end());
-                        nlohmann::json list = nlohmann::json::array();
-                        std::string line;
-                        for (std::size_t k = 0; k < ranked.size(); ++k)
-                        {
-                            list.push_back({{"place", ranked[k].second}, {"cost", ranked[k].first}});
-                            char buf[64];
-                            std::snprintf(buf, sizeof buf, "%.4g", ranked[k].first);
-                            line += (line.empty() ? "" : ", ") + std::to_string(k + 1) + ". " + ranked[k].second +
-                                    " (" + buf + ")";
-                        }
-                        j["goal_ranking"][a.id] = list;
-                        if (!asJson && ranked.size() > 1)
-                            std::cout << "goal ranking of " << a.id << ": " << line << "\n";
-                    }
+                        j["goal_ranking"][a.id] = rankGoals(kb, a);
             }
             j["proofs"] = nlohmann::json::object();
             for (const auto &w : whys)
@@ -176,6 +192,31 @@ namespace ompl_semantic::cli
                 else
                     std::cout << kb.why(w);
             }
+        }
+    }  // namespace
+
+    void addQueryCommand(CLI::App &app)
+    {
+        CLI::App *cmd = app.add_subcommand("query", "Evaluate the knowledge of scene, experiment or knowledge files; answer queries, explain facts");
+        cmd->add_option("files", files, "scene, experiment or knowledge files (YAML)")->required();
+        cmd->add_option("--ask", asks, "a query atom or conjunction, e.g. 'goal_place(?a, ?p)'");
+        cmd->add_option("--why", whys, "a ground fact to explain, e.g. 'goal_place(insert_pen, P2)'");
+        cmd->add_flag("--json", asJson, "print one JSON object");
+        cmd->add_flag("--no-shipped", noShipped, "do not load the shipped ontology (plain knowledge files only)");
+    }
+
+    int runQuery()
+    {
+        const QueryInputs in = readInputs();
+        datalog::KnowledgeBase kb;
+        if (!evaluateKnowledge(in, kb))
+            return 2;
+        nlohmann::json j;
+        j["derived_facts"] = kb.derivedFactCount();
+        j["answers"] = nlohmann::json::object();
+        try
+        {
+            answer(kb, in, j);
         }
         catch (const datalog::DatalogError &e)
         {

@@ -78,7 +78,16 @@ namespace ompl_semantic
 
     private:
         void subdivide(const Eigen::AlignedBox3d &box, int depth);
+        /** \brief The topological layer: the borders (hole openings, then shared cell faces) and the graph's arcs. */
         void deriveBorders();
+        /** \brief A border at each opening of a hole place (two for a through hole), exact from the hole. */
+        void addHoleOpenings();
+        /** \brief The last place other than \a hole that holds \a probe (the default place if none). */
+        int placeOutside(const Eigen::Vector3d &probe, int hole) const;
+        /** \brief A border between two region places wherever free cells of both share a face. */
+        void addSharedFaces();
+        /** \brief The borders of each place, and a graph arc for every pair of borders of one place. */
+        void addPlaceArcs();
         const Scene &scene_;
         int maxDepth_;
         std::vector<Cell> cells_;

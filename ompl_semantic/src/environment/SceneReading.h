@@ -1,0 +1,50 @@
+#pragma once
+// Internal: the steps of loadScene (SceneLoader.cpp), one room each: the geometry of a body (BodyGeometry.cpp),
+// what a mesh body's features give the model, its holes and its peg (MeshFeatures.cpp), and the places
+// (ScenePlaces.cpp). Every step reads its block with a MapReader and throws InputError at the bad value.
+
+#include <string>
+
+#include <Eigen/Geometry>
+#include <yaml-cpp/yaml.h>
+
+#include "ompl_semantic/environment/Scene.h"
+#include "ompl_semantic/environment/YamlReader.h"
+
+namespace ompl_semantic::detail
+{
+    /** \brief A length that a solid is built from: positive and at least 1e-6 m (below that the welding
+        tolerance cannot resolve it); the error points at the key's value. */
+    double feature(MapReader &r, const std::string &key);
+
+    /** \brief `size: [x, y, z]` of a box, a block or a box region: positive in every axis. */
+    Eigen::Vector3d readSize(MapReader &r);
+
+    /** \brief A cross-section (`shape: circle | regular | rectangle | polygon` and its sizes); \a what names the
+        block in the messages of its vertices. */
+    Section2D readSection(MapReader &r, const std::string &what);
+
+    /** \brief The section of a hole, turned by its `rotation` (the roll of its symmetric vector) when it is not a
+        regular polygon (a regular one takes the rotation itself). With \a convexOnly (a block's hole), a
+        non-convex section is an error. */
+    Section2D readHoleSection(MapReader &sec, double &rotation, bool convexOnly);
+
+    /** \brief `pose: {position, orientation}` of a body or a region. */
+    Eigen::Isometry3d readPose(const std::string &file, const YAML::Node &node, const std::string &what);
+
+    /** \brief `geometry:` of body \a b: its mesh, and for a parametric solid its section, length and a block's holes.
+        \throws InputError at the bad value, or at the geometry block for a solid that cannot be built. */
+    void readGeometry(const std::string &file, const YAML::Node &node, RigidBody &b, const MeshLimits &limits);
+
+    /** \brief `holes:` of a non-block body: `detect`, or a list of declared holes verified against the mesh. */
+    void readMeshHoles(const std::string &file, MapReader &r, RigidBody &b);
+
+    /** \brief Elements, section and shape of a movable mesh without `elements`, inferred from its mesh. */
+    void inferMeshPeg(const FileLocation &where, RigidBody &b);
+
+    /** \brief `places:` (after the default place, scene.places[0]), whose holes name the bodies already read. */
+    void readPlaces(MapReader &top, Scene &scene);
+
+    /** \brief The semantic attributes of a place: complexity, congestion, shape. */
+    void readAttributes(MapReader &r, Place &p);
+}  // namespace ompl_semantic::detail
