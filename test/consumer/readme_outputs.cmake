@@ -1,11 +1,13 @@
 # cmake -P script: every README block marked `<!-- output -->` (exit status 0) or `<!-- output: exit N -->` is
 # what the command on its first line prints. The block, between ```text fences, starts with
 #   $ build/bin/ompl-semantic ARGS
-# and the lines after it must be the lines the command prints (stdout and stderr), run from the source tree with
+# and the lines after it must be the lines the command prints on stdout, run from the source tree with
 # the CLI given as CLI; a line `...` stands for any number of lines left out (a time, a path), so a block that
-# neither starts nor ends with `...` is the whole output. A `plan` without `--out` writes its path file into
+# neither starts nor ends with `...` is the whole output. stderr is not compared: it holds the warnings, which
+# name the files of the installation. A `plan` without `--out` writes its path file into
 # WORK_DIR instead of the source tree (its "written to" part is then a line the block leaves out).
 # Examples are therefore never typed: change the CLI's output and this test says which block to update.
+cmake_minimum_required(VERSION 3.16)
 foreach(var SOURCE_DIR CLI WORK_DIR)
     if(NOT DEFINED ${var})
         message(FATAL_ERROR "readme_outputs.cmake: ${var} is not set")
@@ -80,11 +82,11 @@ endfunction()
 
 while(TRUE)
     string(SUBSTRING "${readme}" ${offset} -1 rest)
-    string(FIND "${rest}" "<!-- output" at)
+    string(FIND "${rest}" "\n<!-- output" at)  # a marker starts a line
     if(at EQUAL -1)
         break()
     endif()
-    math(EXPR at "${offset} + ${at}")
+    math(EXPR at "${offset} + ${at} + 1")
     line_of(${at} line)
     string(SUBSTRING "${readme}" ${at} -1 rest)
     string(FIND "${rest}" "\n" eol)
@@ -122,17 +124,18 @@ while(TRUE)
         list(APPEND args --out ${WORK_DIR})
     endif()
     execute_process(COMMAND ${CLI} ${args} WORKING_DIRECTORY ${SOURCE_DIR}
-                    RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output TIMEOUT 300)
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE errors TIMEOUT 300)
     if(NOT output STREQUAL "" AND NOT output MATCHES "\n$")
         string(APPEND output "\n")
     endif()
     match_lines("${expected}" "${output}" missing)
     if(NOT rc STREQUAL "${status}")
-        message(SEND_ERROR "README.md:${line}: 'ompl-semantic ${argline}' exited with ${rc}, the README says ${status}")
+        message(SEND_ERROR "README.md:${line}: 'ompl-semantic ${argline}' exited with ${rc}, the README says ${status}:\n"
+                           "${errors}")
         math(EXPR failures "${failures} + 1")
     elseif(NOT missing STREQUAL "")
         message(SEND_ERROR "README.md:${line}: 'ompl-semantic ${argline}' does not print what the README shows; "
-                           "first line not found where expected:\n  ${missing}\nit prints:\n${output}")
+                           "the first line that is not where the README has it:\n  ${missing}\nit prints:\n${output}")
         math(EXPR failures "${failures} + 1")
     endif()
 endwhile()
