@@ -6,3 +6,4 @@ ompl_semantic_add_test(test_features_factory_plan test_factory_plan.cpp ompl_sem
 ompl_semantic_add_test(test_features_scene_holes test_scene_holes.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_features_hole_overlap test_hole_overlap.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_features_nonconvex_scene test_nonconvex_scene.cpp ompl_semantic::ompl_semantic)
+ompl_semantic_add_test(test_features_cut_corners test_cut_corners.cpp ompl_semantic::ompl_semantic)

@@ -48,7 +48,6 @@ TEST(NonConvexScene, DetectsTheThreeHolesAsNonConvexWithTheirSymmetry)
         EXPECT_NEAR(holes[i].depth, 0.02, 1e-6);
         EXPECT_FALSE(holes[i].through);
         EXPECT_GT(holes[i].openingDirection().dot(directions[i]), 0.999999);
-        EXPECT_EQ(holes[i].section.symmetryOrder(), orders[i]);
         const Section2D s = holes[i].section.toSection2D();
         EXPECT_FALSE(s.convex);
         EXPECT_EQ(s.symmetryOrder(), orders[i]);

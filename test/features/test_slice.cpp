@@ -136,7 +136,7 @@ TEST(SectionFit, Circle)
         EXPECT_NEAR(f.radius, 0.00405, 1e-9);
         EXPECT_EQ(f.sides, 64);
         EXPECT_NEAR((f.center - Eigen::Vector2d(0.01, -0.02)).norm(), 0.0, 1e-9);
-        EXPECT_EQ(f.symmetryOrder(), 0);
+        EXPECT_EQ(f.toSection2D().symmetryOrder(), 0);
         EXPECT_EQ(f.shapeName(), "cylinder");
     }
 }
@@ -152,7 +152,7 @@ TEST(SectionFit, RegularPolygonsWithTheirRotation)
             EXPECT_EQ(f.sides, n);
             EXPECT_NEAR(f.radius, 0.02, 1e-9);
             EXPECT_LT(periodicDiff(f.rotation, rot, 2 * M_PI / n), 1e-9) << n << " " << rot << " " << f.rotation;
-            EXPECT_EQ(f.symmetryOrder(), n);
+            EXPECT_EQ(f.toSection2D().symmetryOrder(), n);
             EXPECT_EQ(f.toSection2D().shapeName(), s.shapeName());
         }
 }
@@ -167,7 +167,7 @@ TEST(SectionFit, RectangleWithSizeAndRotation)
         EXPECT_NEAR(f.size.x(), 0.0081444, 1e-9);
         EXPECT_NEAR(f.size.y(), 0.007134, 1e-9);
         EXPECT_LT(periodicDiff(f.rotation, rot, M_PI), 1e-9);
-        EXPECT_EQ(f.symmetryOrder(), 2);
+        EXPECT_EQ(f.toSection2D().symmetryOrder(), 2);
     }
 }
 
@@ -175,12 +175,12 @@ TEST(SectionFit, ConvexAndNonConvexPolygons)
 {
     const Loop2D kite = {{0, -0.01}, {0.006, 0}, {0, 0.02}, {-0.006, 0}};
     EXPECT_EQ(classifySection(kite).kind, SectionFit::Kind::Convex);
-    EXPECT_EQ(classifySection(kite).symmetryOrder(), 1);
+    EXPECT_EQ(classifySection(kite).toSection2D().symmetryOrder(), 1);
     const double a = 0.004, b = 0.012;
     const Loop2D cross = {{a, -a}, {b, -a}, {b, a}, {a, a}, {a, b}, {-a, b}, {-a, a}, {-b, a}, {-b, -a}, {-a, -a}, {-a, -b}, {a, -b}};
     const SectionFit fc = classifySection(cross);
     EXPECT_EQ(fc.kind, SectionFit::Kind::NonConvex);
-    EXPECT_EQ(fc.symmetryOrder(), 4);
+    EXPECT_EQ(fc.toSection2D().symmetryOrder(), 4);
     // Since issue 11 a non-convex fit is a Section2D too: its outline, centred, with its measured symmetry.
     const Section2D sc = fc.toSection2D();
     EXPECT_FALSE(sc.convex);
@@ -189,7 +189,7 @@ TEST(SectionFit, ConvexAndNonConvexPolygons)
     const Loop2D u = {{-0.01, -0.01}, {0.01, -0.01}, {0.01, 0.01}, {0.005, 0.01}, {0.005, -0.005}, {-0.005, -0.005}, {-0.005, 0.01}, {-0.01, 0.01}};
     const SectionFit fu = classifySection(u);
     EXPECT_EQ(fu.kind, SectionFit::Kind::NonConvex);
-    EXPECT_EQ(fu.symmetryOrder(), 1);
+    EXPECT_EQ(fu.toSection2D().symmetryOrder(), 1);
 }
 
 TEST(SectionFit, CollinearAndDuplicatePointsAreIgnored)

@@ -13,11 +13,6 @@ namespace ompl_semantic
     {
         namespace
         {
-            double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-            {
-                return a.x() * b.y() - a.y() * b.x();
-            }
-
             /** Joins points closer than the tolerance into one node (a hash grid, neighbouring cells checked). */
             class PointWelder
             {
@@ -51,60 +46,6 @@ namespace ompl_semantic
             };
         }  // namespace
 
-        double loopArea(const Loop2D &loop)
-        {
-            double a = 0.0;
-            for (std::size_t i = 0; i < loop.size(); ++i)
-                a += cross2(loop[i], loop[(i + 1) % loop.size()]);
-            return 0.5 * a;
-        }
-
-        Eigen::Vector2d loopCentroid(const Loop2D &loop)
-        {
-            Eigen::Vector2d c(0, 0);
-            double a = 0.0;
-            const Eigen::Vector2d o = loop.empty() ? Eigen::Vector2d(0, 0) : loop[0];
-            for (std::size_t i = 0; i < loop.size(); ++i)
-            {
-                const Eigen::Vector2d p = loop[i] - o, q = loop[(i + 1) % loop.size()] - o;
-                const double w = cross2(p, q);
-                c += (p + q) * w;
-                a += w;
-            }
-            if (std::abs(a) < 1e-300)
-            {
-                Eigen::Vector2d m(0, 0);
-                for (const auto &v : loop)
-                    m += v;
-                return loop.empty() ? m : Eigen::Vector2d(m / static_cast<double>(loop.size()));
-            }
-            return o + c / (3.0 * a);
-        }
-
-        bool loopContains(const Loop2D &loop, const Eigen::Vector2d &p)
-        {
-            bool in = false;
-            for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++)
-            {
-                const Eigen::Vector2d &a = loop[i], &b = loop[j];
-                if ((a.y() > p.y()) != (b.y() > p.y()))
-                {
-                    const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-                    if (p.x() < x)
-                        in = !in;
-                }
-            }
-            return in;
-        }
-
-        double distanceToLoop(const Loop2D &loop, const Eigen::Vector2d &p)
-        {
-            double d = std::numeric_limits<double>::infinity();
-            for (std::size_t i = 0; i < loop.size(); ++i)
-                d = std::min(d, segmentPointDistance(loop[i], loop[(i + 1) % loop.size()], p));
-            return d;
-        }
-
         Loop2D simplifyLoop(const Loop2D &loop, double tolerance)
         {
             Loop2D out = loop;
@@ -122,7 +63,7 @@ namespace ompl_semantic
                     if (drop[prev])
                         continue;  // never drop two neighbours in one pass
                     if ((out[i] - out[prev]).norm() <= tolerance ||
-                        segmentPointDistance(out[prev], out[nxt], out[i]) <= tolerance)
+                        polygon::segmentPointDistance(out[prev], out[nxt], out[i]) <= tolerance)
                         drop[i] = true;
                 }
                 // the first and the last may both be dropped: keep the first then
@@ -204,141 +145,193 @@ namespace ompl_semantic
             return f;
         }
 
-        Slice sliceMesh(const TriangleMesh &mesh, const Eigen::Isometry3d &frame, double height, double tolerance)
+        namespace
         {
-            const Eigen::Isometry3d inv = frame.inverse();
-            std::vector<Eigen::Vector3d> q(mesh.vertices.size());
-            for (std::size_t i = 0; i < q.size(); ++i)
-                q[i] = inv * mesh.vertices[i];
-            PointWelder welder(tolerance);
-            std::set<std::pair<int, int>> edges;
-            for (const auto &t : mesh.triangles)
+            /** A slice's segments as chains of welded points: closed ones (loops) and open ones. */
+            struct Chains
             {
-                double d[3];
-                bool above[3];
-                for (int k = 0; k < 3; ++k)
+                std::vector<std::vector<int>> closed, open;
+            };
+
+            /** The segments where the triangles cross the plane z = height of \a frame, their ends welded into
+                points; each segment once (duplicated faces give one), as (smaller, larger) point ids. */
+            std::vector<std::pair<int, int>> sectionSegments(const TriangleMesh &mesh, const Eigen::Isometry3d &frame,
+                                                             double height, PointWelder &welder)
+            {
+                const Eigen::Isometry3d inv = frame.inverse();
+                std::vector<Eigen::Vector3d> q(mesh.vertices.size());
+                for (std::size_t i = 0; i < q.size(); ++i)
+                    q[i] = inv * mesh.vertices[i];
+                std::set<std::pair<int, int>> edges;
+                for (const auto &t : mesh.triangles)
                 {
-                    d[k] = q[t[k]].z() - height;
-                    above[k] = d[k] >= 0.0;
-                }
-                if (above[0] == above[1] && above[1] == above[2])
-                    continue;
-                Eigen::Vector2d pts[2];
-                int n = 0;
-                for (int k = 0; k < 3 && n < 2; ++k)
-                {
-                    const int a = k, b = (k + 1) % 3;
-                    if (above[a] == above[b])
+                    double d[3];
+                    bool above[3];
+                    for (int k = 0; k < 3; ++k)
+                    {
+                        d[k] = q[t[k]].z() - height;
+                        above[k] = d[k] >= 0.0;
+                    }
+                    if (above[0] == above[1] && above[1] == above[2])
                         continue;
-                    const double s = d[a] / (d[a] - d[b]);
-                    const Eigen::Vector3d p = q[t[a]] + s * (q[t[b]] - q[t[a]]);
-                    pts[n++] = p.head<2>();
+                    Eigen::Vector2d pts[2];
+                    int n = 0;
+                    for (int k = 0; k < 3 && n < 2; ++k)
+                    {
+                        const int a = k, b = (k + 1) % 3;
+                        if (above[a] == above[b])
+                            continue;
+                        const double s = d[a] / (d[a] - d[b]);
+                        const Eigen::Vector3d p = q[t[a]] + s * (q[t[b]] - q[t[a]]);
+                        pts[n++] = p.head<2>();
+                    }
+                    if (n != 2)
+                        continue;
+                    const int i = welder.id(pts[0]), j = welder.id(pts[1]);
+                    if (i == j)
+                        continue;
+                    edges.insert({std::min(i, j), std::max(i, j)});
                 }
-                if (n != 2)
-                    continue;
-                const int i = welder.id(pts[0]), j = welder.id(pts[1]);
-                if (i == j)
-                    continue;
-                edges.insert({std::min(i, j), std::max(i, j)});  // duplicated faces give one edge
+                return {edges.begin(), edges.end()};
             }
-            const std::vector<Eigen::Vector2d> &P = welder.points;
-            std::vector<std::vector<int>> adj(P.size());
-            std::vector<std::pair<int, int>> E(edges.begin(), edges.end());
-            for (std::size_t e = 0; e < E.size(); ++e)
+
+            /** Walks the segments into chains: first from the points of odd degree (the ends of open chains),
+                then from every point with a segment left (loops). */
+            Chains chainSegments(std::size_t points, const std::vector<std::pair<int, int>> &E)
             {
-                adj[E[e].first].push_back(static_cast<int>(e));
-                adj[E[e].second].push_back(static_cast<int>(e));
-            }
-            std::vector<bool> used(E.size(), false);
-            std::vector<std::vector<int>> closed, open;
-            auto walk = [&](int start) {
-                std::vector<int> chain{start};
-                int cur = start;
-                while (true)
+                std::vector<std::vector<int>> adj(points);
+                for (std::size_t e = 0; e < E.size(); ++e)
                 {
-                    int next = -1;
-                    for (int e : adj[cur])
-                        if (!used[e])
+                    adj[E[e].first].push_back(static_cast<int>(e));
+                    adj[E[e].second].push_back(static_cast<int>(e));
+                }
+                std::vector<bool> used(E.size(), false);
+                Chains chains;
+                auto walk = [&](int start) {
+                    std::vector<int> chain{start};
+                    int cur = start;
+                    while (true)
+                    {
+                        int next = -1;
+                        for (int e : adj[cur])
+                            if (!used[e])
+                            {
+                                used[e] = true;
+                                next = E[e].first == cur ? E[e].second : E[e].first;
+                                break;
+                            }
+                        if (next < 0)
+                            break;
+                        chain.push_back(next);
+                        cur = next;
+                        if (cur == start)
+                            break;
+                    }
+                    if (chain.size() > 2 && chain.back() == start)
+                    {
+                        chain.pop_back();
+                        chains.closed.push_back(chain);
+                    }
+                    else if (chain.size() > 1)
+                        chains.open.push_back(chain);
+                };
+                auto unused = [&](std::size_t v) {
+                    return std::any_of(adj[v].begin(), adj[v].end(), [&](int e) { return !used[e]; });
+                };
+                for (std::size_t v = 0; v < points; ++v)
+                    if (adj[v].size() % 2 == 1)
+                        while (unused(v))
+                            walk(static_cast<int>(v));
+                for (std::size_t v = 0; v < points; ++v)
+                    while (unused(v))
+                        walk(static_cast<int>(v));
+                return chains;
+            }
+
+            /** Closes small gaps of open meshes: an open chain whose ends are within \a gap becomes a loop, else its
+                end is joined to the nearest free end of another open chain within \a gap; until nothing changes. */
+            void closeSmallGaps(Chains &chains, const std::vector<Eigen::Vector2d> &P, double gap)
+            {
+                auto &open = chains.open;
+                bool merged = true;
+                while (merged && !open.empty())
+                {
+                    merged = false;
+                    for (std::size_t i = 0; i < open.size() && !merged; ++i)
+                    {
+                        const Eigen::Vector2d end = P[open[i].back()];
+                        if ((P[open[i].front()] - end).norm() <= gap && open[i].size() > 2)
                         {
-                            used[e] = true;
-                            next = E[e].first == cur ? E[e].second : E[e].first;
+                            chains.closed.push_back(open[i]);
+                            open.erase(open.begin() + static_cast<long>(i));
+                            merged = true;
                             break;
                         }
-                    if (next < 0)
-                        break;
-                    chain.push_back(next);
-                    cur = next;
-                    if (cur == start)
-                        break;
-                }
-                if (chain.size() > 2 && chain.back() == start)
-                {
-                    chain.pop_back();
-                    closed.push_back(chain);
-                }
-                else if (chain.size() > 1)
-                    open.push_back(chain);
-            };
-            for (std::size_t v = 0; v < P.size(); ++v)
-                if (adj[v].size() % 2 == 1)
-                    while (std::any_of(adj[v].begin(), adj[v].end(), [&](int e) { return !used[e]; }))
-                        walk(static_cast<int>(v));
-            for (std::size_t v = 0; v < P.size(); ++v)
-                while (std::any_of(adj[v].begin(), adj[v].end(), [&](int e) { return !used[e]; }))
-                    walk(static_cast<int>(v));
-
-            // Close small gaps of open meshes: join the end of a chain to the nearest free chain end.
-            const double gap = 100.0 * tolerance;
-            bool merged = true;
-            while (merged && !open.empty())
-            {
-                merged = false;
-                for (std::size_t i = 0; i < open.size() && !merged; ++i)
-                {
-                    const Eigen::Vector2d end = P[open[i].back()];
-                    if ((P[open[i].front()] - end).norm() <= gap && open[i].size() > 2)
-                    {
-                        closed.push_back(open[i]);
-                        open.erase(open.begin() + static_cast<long>(i));
-                        merged = true;
-                        break;
-                    }
-                    double best = gap;
-                    std::size_t bj = open.size();
-                    bool reversed = false;
-                    for (std::size_t j = 0; j < open.size(); ++j)
-                    {
-                        if (j == i)
-                            continue;
-                        const double df = (P[open[j].front()] - end).norm(), db = (P[open[j].back()] - end).norm();
-                        if (df <= best)
+                        double best = gap;
+                        std::size_t bj = open.size();
+                        bool reversed = false;
+                        for (std::size_t j = 0; j < open.size(); ++j)
                         {
-                            best = df;
-                            bj = j;
-                            reversed = false;
+                            if (j == i)
+                                continue;
+                            const double df = (P[open[j].front()] - end).norm(), db = (P[open[j].back()] - end).norm();
+                            if (df <= best)
+                            {
+                                best = df;
+                                bj = j;
+                                reversed = false;
+                            }
+                            if (db <= best)
+                            {
+                                best = db;
+                                bj = j;
+                                reversed = true;
+                            }
                         }
-                        if (db <= best)
+                        if (bj < open.size())
                         {
-                            best = db;
-                            bj = j;
-                            reversed = true;
+                            std::vector<int> other = open[bj];
+                            if (reversed)
+                                std::reverse(other.begin(), other.end());
+                            open[i].insert(open[i].end(), other.begin(), other.end());
+                            open.erase(open.begin() + static_cast<long>(bj));
+                            merged = true;
                         }
-                    }
-                    if (bj < open.size())
-                    {
-                        std::vector<int> other = open[bj];
-                        if (reversed)
-                            std::reverse(other.begin(), other.end());
-                        open[i].insert(open[i].end(), other.begin(), other.end());
-                        open.erase(open.begin() + static_cast<long>(bj));
-                        merged = true;
                     }
                 }
             }
 
+            /** Marks each loop outer when it lies inside an even number of larger loops, and orients it
+                counter-clockwise when outer, clockwise when a cavity. */
+            void orientByNesting(Slice &out)
+            {
+                out.outer.assign(out.loops.size(), true);
+                for (std::size_t i = 0; i < out.loops.size(); ++i)
+                {
+                    const Eigen::Vector2d p = interiorPoint(out.loops[i]);
+                    int depth = 0;
+                    for (std::size_t j = 0; j < out.loops.size(); ++j)
+                        if (j != i && std::abs(loopArea(out.loops[j])) > std::abs(loopArea(out.loops[i])) &&
+                            loopContains(out.loops[j], p))
+                            ++depth;
+                    out.outer[i] = depth % 2 == 0;
+                    const bool ccw = loopArea(out.loops[i]) > 0.0;
+                    if (ccw != out.outer[i])
+                        std::reverse(out.loops[i].begin(), out.loops[i].end());
+                }
+            }
+        }  // namespace
+
+        Slice sliceMesh(const TriangleMesh &mesh, const Eigen::Isometry3d &frame, double height, double tolerance)
+        {
+            PointWelder welder(tolerance);
+            const std::vector<std::pair<int, int>> segments = sectionSegments(mesh, frame, height, welder);
+            const std::vector<Eigen::Vector2d> &P = welder.points;
+            Chains chains = chainSegments(P.size(), segments);
+            closeSmallGaps(chains, P, 100.0 * tolerance);
             Slice out;
-            out.openChains = open.size();
-            for (const auto &c : closed)
+            out.openChains = chains.open.size();
+            for (const auto &c : chains.closed)
             {
                 Loop2D l;
                 for (int v : c)
@@ -347,20 +340,7 @@ namespace ompl_semantic
                 if (l.size() >= 3 && std::abs(loopArea(l)) > tolerance * tolerance)
                     out.loops.push_back(l);
             }
-            out.outer.assign(out.loops.size(), true);
-            for (std::size_t i = 0; i < out.loops.size(); ++i)
-            {
-                const Eigen::Vector2d p = interiorPoint(out.loops[i]);
-                int depth = 0;
-                for (std::size_t j = 0; j < out.loops.size(); ++j)
-                    if (j != i && std::abs(loopArea(out.loops[j])) > std::abs(loopArea(out.loops[i])) &&
-                        loopContains(out.loops[j], p))
-                        ++depth;
-                out.outer[i] = depth % 2 == 0;
-                const bool ccw = loopArea(out.loops[i]) > 0.0;
-                if (ccw != out.outer[i])
-                    std::reverse(out.loops[i].begin(), out.loops[i].end());
-            }
+            orientByNesting(out);
             return out;
         }
     }  // namespace features

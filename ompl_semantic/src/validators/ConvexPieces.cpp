@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <list>
-#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -90,122 +88,6 @@ namespace ompl_semantic
         return out;
     }
 
-    namespace
-    {
-        double cross2(const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-        {
-            return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-        }
-
-        bool convexPolygon(const std::vector<int> &poly, const std::vector<Eigen::Vector2d> &p)
-        {
-            const std::size_t m = poly.size();
-            for (std::size_t k = 0; k < m; ++k)
-                if (cross2(p[poly[k]], p[poly[(k + 1) % m]], p[poly[(k + 2) % m]]) < -1e-15)
-                    return false;
-            return true;
-        }
-    }  // namespace
-
-    std::vector<std::vector<Eigen::Vector2d>> convexPartition(const std::vector<Eigen::Vector2d> &polygon)
-    {
-        const std::size_t n = polygon.size();
-        if (n < 3)
-            throw std::invalid_argument("convexPartition: a polygon needs at least 3 vertices, got " +
-                                        std::to_string(n));
-        double area = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
-            area += polygon[i].x() * polygon[(i + 1) % n].y() - polygon[(i + 1) % n].x() * polygon[i].y();
-        if (area <= 0.0)
-            throw std::invalid_argument("convexPartition: the polygon is clockwise or degenerate (signed area " +
-                                        std::to_string(area / 2) + ")");
-
-        // Ear clipping: an ear is a convex corner whose triangle holds no other vertex.
-        std::vector<std::array<int, 3>> triangles;
-        std::vector<int> idx(n);
-        for (std::size_t i = 0; i < n; ++i)
-            idx[i] = static_cast<int>(i);
-        std::size_t guard = 0;
-        while (idx.size() > 3 && guard < 10 * n * n)
-        {
-            ++guard;
-            const std::size_t m = idx.size();
-            bool clipped = false;
-            for (std::size_t k = 0; k < m && !clipped; ++k)
-            {
-                const int a = idx[(k + m - 1) % m], b = idx[k], c = idx[(k + 1) % m];
-                if (cross2(polygon[a], polygon[b], polygon[c]) <= 0.0)
-                    continue;
-                bool empty = true;
-                for (int q : idx)
-                {
-                    if (q == a || q == b || q == c)
-                        continue;
-                    const Eigen::Vector2d &p = polygon[q];
-                    if (cross2(polygon[a], polygon[b], p) >= 0 && cross2(polygon[b], polygon[c], p) >= 0 &&
-                        cross2(polygon[c], polygon[a], p) >= 0)
-                    {
-                        empty = false;
-                        break;
-                    }
-                }
-                if (!empty)
-                    continue;
-                triangles.push_back({a, b, c});
-                idx.erase(idx.begin() + static_cast<long>(k));
-                clipped = true;
-            }
-            if (!clipped)
-                throw std::invalid_argument("convexPartition: the polygon is not simple (no ear left)");
-        }
-        triangles.push_back({idx[0], idx[1], idx[2]});
-
-        // Hertel-Mehlhorn: merge neighbouring pieces across a diagonal while the union stays convex.
-        std::list<std::vector<int>> pieces;
-        for (const auto &t : triangles)
-            pieces.push_back({t[0], t[1], t[2]});
-        // One merge per pass; the loops stop before the erased piece is touched again.
-        auto mergeOnce = [&]() {
-            for (auto p = pieces.begin(); p != pieces.end(); ++p)
-                for (auto q = std::next(p); q != pieces.end(); ++q)
-                    for (std::size_t i = 0; i < p->size(); ++i)
-                    {
-                        // A shared diagonal: edge (u, v) in p and (v, u) in q.
-                        const int u = (*p)[i], v = (*p)[(i + 1) % p->size()];
-                        for (std::size_t j = 0; j < q->size(); ++j)
-                        {
-                            if ((*q)[j] != v || (*q)[(j + 1) % q->size()] != u)
-                                continue;
-                            std::vector<int> joined;
-                            // p from v round to u, then q from u (exclusive) round to v (exclusive).
-                            for (std::size_t k = 0; k < p->size(); ++k)
-                                joined.push_back((*p)[(i + 1 + k) % p->size()]);
-                            for (std::size_t k = 2; k < q->size(); ++k)
-                                joined.push_back((*q)[(j + k) % q->size()]);
-                            if (convexPolygon(joined, polygon))
-                            {
-                                *p = std::move(joined);
-                                pieces.erase(q);
-                                return true;
-                            }
-                        }
-                    }
-            return false;
-        };
-        while (mergeOnce())
-        {
-        }
-        std::vector<std::vector<Eigen::Vector2d>> out;
-        for (const auto &p : pieces)
-        {
-            std::vector<Eigen::Vector2d> poly;
-            for (int i : p)
-                poly.push_back(polygon[i]);
-            out.push_back(std::move(poly));
-        }
-        return out;
-    }
-
     std::vector<std::vector<Eigen::Vector3d>> prismPieces(const std::vector<Eigen::Vector2d> &section, double length)
     {
         std::vector<std::vector<Eigen::Vector3d>> out;
@@ -260,14 +142,11 @@ namespace ompl_semantic
                 for (const auto &p : piece)
                     corners = corners && std::any_of(body.mesh.vertices.begin(), body.mesh.vertices.end(),
                                                      [&](const Eigen::Vector3d &v) { return (v - p).norm() < 1e-9; });
-                double area = 0.0;
-                for (std::size_t k = 0; k + 2 < piece.size(); k += 2)
-                {
-                    const std::size_t next = (k + 2) % piece.size();
-                    area += piece[k].x() * piece[next].y() - piece[next].x() * piece[k].y();
-                }
-                area += piece[piece.size() - 2].x() * piece[0].y() - piece[0].x() * piece[piece.size() - 2].y();
-                volume += 0.5 * area * body.length;
+                // The piece's bottom corners (every other point) are its convex polygon.
+                polygon::Ring bottom;
+                for (std::size_t k = 0; k < piece.size(); k += 2)
+                    bottom.push_back(piece[k].head<2>());
+                volume += polygon::signedArea(bottom) * body.length;
             }
             if (corners && std::abs(volume - body.mesh.volume()) <= 1e-6 * std::abs(body.mesh.volume()))
             {

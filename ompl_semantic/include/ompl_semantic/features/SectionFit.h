@@ -47,9 +47,6 @@ namespace ompl_semantic
             double area = 0.0;
             double residual = 0.0;  ///< largest deviation of the outline's vertices from the ideal shape (metres)
 
-            /** \brief Rotational symmetry order about the centre (0: continuous, n for an n-gon, 2 for a rectangle,
-                4 for a square, else the measured order of the outline, 1 when it has none). */
-            int symmetryOrder() const;
             /** \brief circle, regular, rectangle, convex, non_convex. */
             std::string kindName() const;
             /** \brief One line for users, in millimetres and degrees: "circle d=8.100 mm (64 facets)". */

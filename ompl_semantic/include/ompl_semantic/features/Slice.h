@@ -6,13 +6,14 @@
 #include <Eigen/Geometry>
 
 #include "ompl_semantic/environment/Mesh.h"
+#include "ompl_semantic/polygon/Polygon2D.h"
 
 namespace ompl_semantic
 {
     namespace features
     {
         /** \brief A closed 2D polygon (last vertex joins the first), without repeated or collinear vertices. */
-        using Loop2D = std::vector<Eigen::Vector2d>;
+        using Loop2D = polygon::Ring;
 
         /** \brief The cross-section of a mesh by one plane, in the plane's 2D coordinates. */
         struct Slice
@@ -41,18 +42,31 @@ namespace ompl_semantic
                         double tolerance = 1e-7);
 
         /** \brief Signed area of a loop (positive when counter-clockwise). */
-        double loopArea(const Loop2D &loop);
-        /** \brief Area centroid of a loop. */
-        Eigen::Vector2d loopCentroid(const Loop2D &loop);
+        inline double loopArea(const Loop2D &loop)
+        {
+            return polygon::signedArea(loop);
+        }
+        /** \brief Area centroid of a loop (sums about its first vertex, which keeps the rounding small for a loop
+            far from the mesh origin). */
+        inline Eigen::Vector2d loopCentroid(const Loop2D &loop)
+        {
+            return polygon::areaCentroid(loop, loop.empty() ? Eigen::Vector2d(0, 0) : loop[0]);
+        }
         /** \brief Even-odd point-in-polygon test. */
-        bool loopContains(const Loop2D &loop, const Eigen::Vector2d &p);
+        inline bool loopContains(const Loop2D &loop, const Eigen::Vector2d &p)
+        {
+            return polygon::contains(loop, p);
+        }
         /** \brief Removes vertices closer than \a tolerance to the previous one and vertices that lie within
             \a tolerance of the segment joining their neighbours. */
         Loop2D simplifyLoop(const Loop2D &loop, double tolerance);
         /** \brief A point strictly inside the loop, far from its boundary (the centroid when it is inside). */
         Eigen::Vector2d interiorPoint(const Loop2D &loop);
         /** \brief Smallest distance from \a p to the loop's boundary. */
-        double distanceToLoop(const Loop2D &loop, const Eigen::Vector2d &p);
+        inline double distanceToLoop(const Loop2D &loop, const Eigen::Vector2d &p)
+        {
+            return polygon::boundaryDistance(loop, p);
+        }
 
         /** \brief A right-handed frame whose z axis is \a axis, whose origin is \a origin, and whose x axis is the
             mesh x axis projected onto the plane (or y when the axis is close to x). */

@@ -7,6 +7,7 @@
 
 #include "ompl_semantic/environment/Mesh.h"
 #include "ompl_semantic/environment/Scene.h"
+#include "ompl_semantic/polygon/ConvexPartition.h"
 
 namespace ompl_semantic
 {
@@ -42,11 +43,9 @@ namespace ompl_semantic
         of the point set is unchanged; the GJK support search gets cheaper). */
     std::vector<Eigen::Vector3d> supportVertices(const TriangleMesh &mesh);
 
-    /** \brief Splits a simple polygon (counter-clockwise, no repeated vertex) into convex polygons: an
-        ear-clipping triangulation whose diagonals are then removed while the merged polygon stays convex
-        (Hertel and Mehlhorn: at most four times the optimal number of pieces).
-        \throws std::invalid_argument if the polygon has fewer than 3 vertices or is clockwise. */
-    std::vector<std::vector<Eigen::Vector2d>> convexPartition(const std::vector<Eigen::Vector2d> &polygon);
+    /** \brief The polygon room's convex partition of a simple polygon (polygon::convexPartition), which the
+        prism pieces are made of. */
+    using polygon::convexPartition;
 
     /** \brief Convex prisms of \a length along z, centred, whose union is the prism of the simple polygon
         \a section. */
