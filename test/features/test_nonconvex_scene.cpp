@@ -2,6 +2,7 @@
 // scripts/make_nonconvex_parts.py): a cross, a key and a U hole detected in one socket mesh become places; the
 // pegs' sections are inferred; the fit of each peg in each hole comes from the two sections and is confirmed
 // with FCL at the inserted pose; the rules send each peg to its own hole and GTO inserts it.
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/query/QueryConstructor.h"
+#include "ompl_semantic/polygon/Polygon2D.h"
 #include "ompl_semantic/validators/ConvexPieces.h"
 
 using namespace ompl_semantic;
@@ -36,15 +38,35 @@ TEST(NonConvexScene, DetectsTheThreeHolesAsNonConvexWithTheirSymmetry)
     // The cross at x = -40 mm and the key at 0 open up on the top face (z = 30 mm), the U on the +x face (x = 60
     // mm, 15 mm up); all blind, 20 mm deep.
     const Eigen::Vector3d openings[] = {{-0.04, 0.0, 0.03}, {0.0, 0.0, 0.03}, {0.06, 0.0, 0.015}};
+    // The opening centre is the section's area centroid. The generator (scripts/make_nonconvex_parts.py) places
+    // every hole's outline by its centroid (centred(h), then moved to its tile's centre, or 15 mm up the +x face
+    // for the U), so each opening's expected offset from its designed centre is zero, to the 1 nm of the OBJ
+    // file's 9 decimals. What is offset is each outline's own centre from its centroid (computed below from the
+    // generator's dimensions): the key's circle by 1.897 mm along its tab, the U's square by 0.558 mm along its
+    // slot, the cross's not at all.
+    const Eigen::Vector3d offsets[] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    {
+        using polygon::areaCentroid;
+        const double mm = 1e-3, r = 5.0 * mm, w = 2.0 * mm, e = 11.0 * mm;  // key(4.8 + 0.2, 1.8 + 0.2, 10.8 + 0.2)
+        polygon::Ring key = {{w, -e}, {w, -std::sqrt(r * r - w * w)}};
+        const double a0 = std::atan2(key[1].y(), w), a1 = std::atan2(key[1].y(), -w) + 2 * M_PI;
+        for (int i = 1; i < 31; ++i)
+            key.emplace_back(r * std::cos(a0 + (a1 - a0) * i / 31), r * std::sin(a0 + (a1 - a0) * i / 31));
+        key.insert(key.end(), {{-w, key[1].y()}, {-w, -e}});
+        // u_shape(6.8 + 0.2, 2.2 - 0.2, 0.8 + 0.2): a 14 mm square with a 4 mm slot from its top down to y = 1 mm.
+        const double h = 7.0 * mm, g = 2.0 * mm, b = 1.0 * mm;
+        const polygon::Ring u = {{-h, -h}, {h, -h}, {h, h}, {g, h}, {g, b}, {-g, b}, {-g, h}, {-h, h}};
+        EXPECT_NEAR(areaCentroid(key, key[0]).norm(), 1.8974e-3, 1e-7);
+        EXPECT_NEAR(areaCentroid(u, u[0]).norm(), 0.5581e-3, 1e-7);
+    }
     const Eigen::Vector3d directions[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()};
     const int orders[] = {4, 1, 1};
     for (std::size_t i = 0; i < 3; ++i)
     {
         SCOPED_TRACE(holes[i].name);
         EXPECT_EQ(holes[i].section.kindName(), "non_convex");
-        // The opening centre is the section's centroid: off the designed centre by the centroid's offset (the
-        // key's and the U's lie 1.9 and 0.56 mm from their outlines' centres, along the tab or the slot).
-        EXPECT_LT((holes[i].frame.translation() - openings[i]).norm(), 2e-3) << holes[i].frame.translation().transpose();
+        EXPECT_LT((holes[i].frame.translation() - openings[i] - offsets[i]).norm(), 1e-8)
+            << 1e3 * (holes[i].frame.translation() - openings[i]).transpose() << " mm";
         EXPECT_NEAR(holes[i].depth, 0.02, 1e-6);
         EXPECT_FALSE(holes[i].through);
         EXPECT_GT(holes[i].openingDirection().dot(directions[i]), 0.999999);

@@ -93,8 +93,12 @@ TEST(Slice, RobustToDuplicatedVerticesSplitFacesAndReversedTriangles)
     for (std::size_t i = 0; i < flipped.triangles.size(); i += 2)
         std::swap(flipped.triangles[i][1], flipped.triangles[i][2]);
     expectBlockSlice(sliceMesh(flipped, Eigen::Isometry3d::Identity(), 0.001));
-    // A slice through a vertex level (the top face) counts the vertices as above: no section, no crash.
-    EXPECT_TRUE(sliceMesh(m, Eigen::Isometry3d::Identity(), 0.015).loops.size() <= 2u);
+    // A slice through a vertex level (the top face, z = 0.015) counts the vertices on the plane as above: the top
+    // face's triangles lie wholly "above" and give nothing, the walls below reach the plane with their top edges,
+    // so the section is the top face's outline: the same outer and cavity loops as anywhere below it.
+    const Slice top = expectBlockSlice(sliceMesh(m, Eigen::Isometry3d::Identity(), 0.015));
+    for (std::size_t i = 0; i < top.loops.size(); ++i)
+        EXPECT_NEAR(loopArea(top.loops[i]), top.outer[i] ? 0.05 * 0.04 : -Section2D::regular(6, 0.007, 0.3).area(), 1e-12);
 }
 
 TEST(Slice, OpenMeshReportsOpenChains)
