@@ -61,11 +61,11 @@ namespace
         QuerySetupPtr setup;
     };
 
-    Planned plan(const std::string &experiment, int action, bool corridor, double seconds, std::uint32_t seed = 1)
+    Planned plan(const std::string &experimentFile, int action, bool corridor, double seconds, std::uint32_t seed = 1)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         Planned r;
-        r.setup = makeQuerySetup(source(experiment), static_cast<std::size_t>(action), seed);
+        r.setup = makeQuerySetup(experimentFile, static_cast<std::size_t>(action), seed);
         r.planner = std::static_pointer_cast<MultiLevelPlanner>(r.setup->allocateStrategy("GTO"));
         r.planner->setCorridor(corridor);
         r.planner->setProblemDefinition(r.setup->getQuery());
@@ -190,7 +190,7 @@ TEST(Corridor, AWallOnTheWayIsGoneRoundThroughTheCellsNotThroughTheWall)
 TEST(Corridor, GtoReachesAKeyConfigurationBehindAWallAndUnderARoofWithoutItsInnerPlanner)
 {
     // The cuboid (1.5 % clearance) starts behind a wall; its hole is under a low roof.
-    const Planned r = plan("config/generality/cluttered_sorter.yaml", 2, true, 30.0);
+    const Planned r = plan(source("config/generality/cluttered_sorter.yaml"), 2, true, 30.0);
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << joined(r.planner->stepReports());
     EXPECT_THAT(r.planner->stepReports().front(), HasSubstr("through the free cells of P1"));
     EXPECT_EQ(property(r, "corridor steps INTEGER"), "1");
@@ -201,7 +201,7 @@ TEST(Corridor, GtoReachesAKeyConfigurationBehindAWallAndUnderARoofWithoutItsInne
 
 TEST(Corridor, WithoutTheCorridorTheInnerPlannerTakesTheStep)
 {
-    const Planned r = plan("config/generality/cluttered_sorter.yaml", 2, false, 60.0);
+    const Planned r = plan(source("config/generality/cluttered_sorter.yaml"), 2, false, 60.0);
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << joined(r.planner->stepReports());
     EXPECT_THAT(r.planner->stepReports().front(), HasSubstr("with RRTConnect"));
     EXPECT_EQ(property(r, "inner planner steps INTEGER"), "1");
@@ -212,9 +212,44 @@ TEST(Corridor, WithoutTheCorridorTheInnerPlannerTakesTheStep)
 TEST(Corridor, APegLyingOnAShelfMovesToWhereItCanTurnBeforeTheCorridor)
 {
     // It cannot stand up where it lies (its length is more than its height above the shelf).
-    const Planned r = plan("config/generality/shelf_underside.yaml", 0, true, 30.0);
+    const Planned r = plan(source("config/generality/shelf_underside.yaml"), 0, true, 30.0);
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << joined(r.planner->stepReports());
     EXPECT_THAT(r.planner->stepReports().front(), HasSubstr("moved to a free cell, turned there"));
+    EXPECT_EQ(property(r, "inner planner steps INTEGER"), "0");
+    EXPECT_TRUE(revalidated(r));
+}
+
+TEST(Corridor, APegLyingFlatInALowSlotMovesOutOfItToTurnBeforeTheKeyConfiguration)
+{
+    // Not the shelf: a square peg 80 mm long lies flat on a table, half a centimetre of it under a ceiling 40 mm
+    // above the table (the slot is lower than the peg is long). It cannot stand up where it lies (the table), nor
+    // anywhere under the ceiling: it must move out of the slot to a free cell (one of KeyMotions::turnCells
+    // nearest), stand up there, then go to the key configuration above the hole of a block on the table.
+    ompl_semantic_test::ScratchDir dir;
+    dir.write("scene.yaml",
+              "name: low_slot\nunits: metres\n"
+              "workspace: {min: [-0.2, -0.15, 0.0], max: [0.2, 0.15, 0.2]}\n"
+              "default_place: {name: P1, complexity: free}\nfree_space: {octree_depth: 7}\n"
+              "bodies:\n"
+              "  - name: table\n    class: Table\n    geometry: {type: box, size: [0.4, 0.3, 0.01]}\n"
+              "    pose: {position: [0.0, 0.0, 0.005]}\n"
+              "  - name: ceiling\n    class: Shelf\n    geometry: {type: box, size: [0.15, 0.3, 0.01]}\n"
+              "    pose: {position: [-0.125, 0.0, 0.055]}\n"
+              "  - name: block\n    class: ShapeSorter\n    mobility: fixed\n"
+              "    geometry: {type: block, size: [0.08, 0.08, 0.05], holes: [{name: h, section: {shape: rectangle, "
+              "size: [0.0208, 0.0208]}, at: [0.0, 0.0], depth: 0.04}]}\n"
+              "    pose: {position: [0.1, 0.0, 0.035]}\n    semantics: {shape: cuboid}\n"
+              "  - name: peg\n    class: ShapedObject\n    mobility: movable\n"
+              "    geometry: {type: box, size: [0.02, 0.02, 0.08]}\n"
+              "    pose: {position: [-0.045, 0.0, 0.0205], orientation: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}\n"
+              "places:\n  - {name: P2, hole: {body: block, hole: h}}\n");
+    const std::string exp = dir.write("exp.yaml", "scene: scene.yaml\n"
+                                                  "actions: [{id: insert_peg, identity: insert, object: peg, reference: "
+                                                  "block, constraints: [shape_aligned]}]\n");
+    const Planned r = plan(exp, 0, true, 30.0);
+    ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << joined(r.planner->stepReports());
+    EXPECT_THAT(r.planner->stepReports().front(), HasSubstr("moved to a free cell, turned there"))
+        << joined(r.planner->stepReports());
     EXPECT_EQ(property(r, "inner planner steps INTEGER"), "0");
     EXPECT_TRUE(revalidated(r));
 }

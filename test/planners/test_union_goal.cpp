@@ -13,9 +13,11 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
 #include "../environment/TestUtil.h"
+#include "ompl_semantic/environment/CollisionWorld.h"
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 #include "ompl_semantic/setup/QuerySetup.h"
@@ -29,6 +31,11 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    /** The places' holes as board() makes them, in world coordinates: P(i + 2) at x = kHoleX[i], y = 0, its
+        opening in the block's top face (z = 0.05), 40 mm deep. */
+    const double kHoleX[] = {-0.09, -0.03, 0.03, 0.09};
+    constexpr double kBoardTop = 0.05, kHoleDepth = 0.04;
+
     /** A block with four cuboid holes in a row (x = -0.09, -0.03, 0.03, 0.09; places P2..P5) and a cuboid peg
         above its +x end, so that P5 is the nearest hole and P2 the farthest. \a extraBodies go under bodies. */
     std::string board(const std::string &extraBodies = "", const std::string &holeSize = "[0.0308, 0.0208]")
@@ -39,10 +46,9 @@ namespace
                         "bodies:\n"
                         "  - name: B\n    class: ShapeSorter\n    mobility: fixed\n"
                         "    geometry:\n      type: block\n      size: [0.24, 0.1, 0.05]\n      holes:\n";
-        const char *xs[] = {"-0.09", "-0.03", "0.03", "0.09"};
         for (int i = 0; i < 4; ++i)
-            s += "        - {name: h" + std::to_string(i + 1) +
-                 ", section: {shape: rectangle, size: " + holeSize + "}, at: [" + xs[i] + ", 0.0], depth: 0.04}\n";
+            s += "        - {name: h" + std::to_string(i + 1) + ", section: {shape: rectangle, size: " + holeSize +
+                 "}, at: [" + std::to_string(kHoleX[i]) + ", 0.0], depth: " + std::to_string(kHoleDepth) + "}\n";
         s += "    pose: {position: [0.0, 0.0, 0.025]}\n    semantics: {shape: cuboid}\n"
              "  - name: peg\n    class: ShapedObject\n    mobility: movable\n"
              "    geometry: {type: box, size: [0.03, 0.02, 0.04]}\n"
@@ -82,7 +88,7 @@ namespace
     };
 
     Outcome plan(const std::string &experimentFile, const std::string &strategy = "GTO", double seconds = 20.0,
-                 unsigned keyAttempts = 0)
+                 unsigned keyAttempts = 0, double candidateTime = 0.0)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         Outcome r;
@@ -90,6 +96,7 @@ namespace
         r.planner = std::static_pointer_cast<MultiLevelPlanner>(r.setup->allocateStrategy(strategy));
         if (keyAttempts > 0)
             r.planner->setKeyAttempts(keyAttempts);
+        r.planner->setCandidateTime(candidateTime);
         r.planner->setTimeLimit(seconds);
         r.planner->setProblemDefinition(r.setup->getQuery());
         r.planner->setup();
@@ -97,6 +104,58 @@ namespace
         return r;
     }
 
+
+    /** The place whose hole the peg is inserted in at the path's end, found from the scene's geometry alone (not from
+        the query's goal): every vertex of the peg below the board's top lies inside that hole's box, and its whole
+        bottom face (four vertices) at least 15 mm deep; empty when there is none. */
+    std::string holeReached(const Outcome &r, double holeWidth, double holeHeight)
+    {
+        auto path = std::dynamic_pointer_cast<og::PathGeometric>(r.setup->getQuery()->getSolutionPath());
+        if (!path || path->getStateCount() == 0)
+            return "";
+        const Eigen::Isometry3d pose = stateToPose(path->getStates().back());
+        const RigidBody &peg = *r.setup->getEnvironment()->scene().body("peg");
+        for (int i = 0; i < 4; ++i)
+        {
+            bool inside = true;
+            int deep = 0;
+            for (const Eigen::Vector3d &v : peg.mesh.vertices)
+            {
+                const Eigen::Vector3d w = pose * v;
+                if (w.z() >= kBoardTop)
+                    continue;
+                inside = inside && std::abs(w.x() - kHoleX[i]) <= 0.5 * holeWidth && std::abs(w.y()) <= 0.5 * holeHeight &&
+                         w.z() >= kBoardTop - kHoleDepth;
+                deep += w.z() <= kBoardTop - 0.015;
+            }
+            if (inside && deep >= 4)
+                return "P" + std::to_string(i + 2);
+        }
+        return "";
+    }
+
+    /** The goal places in the order the planner tried them, from its step reports ("goal place P5 (rank 1 of 4)"). */
+    std::vector<std::pair<std::string, int>> triedInOrder(const MultiLevelPlanner &planner)
+    {
+        std::vector<std::pair<std::string, int>> tried;
+        for (const std::string &line : planner.stepReports())
+        {
+            char place[32] = "";
+            int rank = 0, of = 0;
+            if (std::sscanf(line.c_str(), "goal place %31s (rank %d of %d)", place, &rank, &of) == 3)
+                tried.emplace_back(place, rank);
+        }
+        return tried;
+    }
+
+    /** A fixed plate 25 mm above the opening of the hole at \a x: no aligned approach from above reaches the hole,
+        and the inserted poses (the peg sticks out by at most 20 mm) fit under it, so the hole stays a candidate. */
+    std::string lidAbove(const std::string &name, const std::string &x)
+    {
+        return "  - name: " + name + "\n    class: ShapedObject\n    mobility: fixed\n"
+               "    geometry: {type: box, size: [0.05, 0.04, 0.004]}\n"
+               "    pose: {position: [" + x + ", 0.0, 0.077]}\n";
+    }
 
     /** The solved path ends in the goal region of \a place alone. */
     bool endsIn(const Outcome &r, const std::string &place)
@@ -171,40 +230,51 @@ TEST(UnionGoal, EveryCandidateHoleEndsASolvedGtoPath)
 TEST(UnionGoal, GoTriesTheHolesInRankOrderAndSaysWhichItUsed)
 {
     ompl_semantic_test::ScratchDir dir;
-    dir.write("scene.yaml", board());
-    const Outcome r = plan(dir.write("exp.yaml", experiment()), "GO", 30.0);
+    // The two nearest holes, P5 and P4, are closed by lids (still candidates, first and second in rank): only the
+    // third, P3, can be reached, so GO must have tried P5, then P4, then P3, each in its own share of the time.
+    dir.write("scene.yaml", board(lidAbove("lid5", "0.09") + lidAbove("lid4", "0.03")));
+    const std::string exp = dir.write("exp.yaml", experiment());
+    ASSERT_EQ(ranking(*makeQuerySetup(exp)->getQuery()), (std::vector<std::string>{"P5", "P4", "P3", "P2"}))
+        << "the lidded holes must still rank first, for the order to be exercised";
+    const Outcome r = plan(exp, "GO", 60.0, 0, 4.0);
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
-    const std::string used = r.planner->usedGoalPlace();
-    ASSERT_FALSE(used.empty());
-    EXPECT_TRUE(endsIn(r, used));
-    EXPECT_EQ(r.property("goal place index INTEGER"),
-              std::to_string(r.setup->getQuery()->candidates[std::stoi(r.property("goal rank INTEGER")) - 1].placeIndex));
+    const std::vector<std::pair<std::string, int>> expected{{"P5", 1}, {"P4", 2}, {"P3", 3}};
+    EXPECT_EQ(triedInOrder(*r.planner), expected);
+    EXPECT_EQ(r.planner->usedGoalPlace(), "P3");
+    EXPECT_EQ(r.property("goal rank INTEGER"), "3");
+    EXPECT_EQ(r.property("goal candidates tried INTEGER"), "3");
+    EXPECT_EQ(holeReached(r, 0.0308, 0.0208), "P3");
 }
 
 TEST(UnionGoal, GAndStockPlannersPlanIntoTheUnion)
 {
     ompl_semantic_test::ScratchDir dir;
     // Loose holes (5 mm radial clearance, 25 %), which plain RRTConnect solves: its goal tree grows from samples
-    // of every hole, and the path ends in one of them.
+    // of every hole, and the path ends in one of them. Where it ends is found from the geometry, not the goal.
     dir.write("scene.yaml", board("", "[0.04, 0.03]"));
-    const Outcome r = plan(dir.write("exp.yaml", experiment()), "G", 30.0);
-    ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
-    const std::string used = r.planner->usedGoalPlace();
+    const std::string exp = dir.write("exp.yaml", experiment());
+    const Outcome g = plan(exp, "G", 30.0);
+    ASSERT_EQ(g.status, ob::PlannerStatus::EXACT_SOLUTION);
+    const std::string used = g.planner->usedGoalPlace();
     ASSERT_FALSE(used.empty());
-    EXPECT_TRUE(endsIn(r, used));
-    auto path = std::dynamic_pointer_cast<og::PathGeometric>(r.setup->getQuery()->getSolutionPath());
-    EXPECT_TRUE(r.setup->getQuery()->getGoal()->isSatisfied(path->getStates().back()));
+    EXPECT_EQ(holeReached(g, 0.04, 0.03), used);
+
+    // A stock OMPL planner on the same query, through the setup as SimpleSetup users plan.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const QuerySetupPtr setup = makeQuerySetup(exp);
+    setup->setPlanner(std::make_shared<og::RRTConnect>(setup->getSpaceInformation()));
+    ASSERT_TRUE(setup->solve(30.0));
+    ASSERT_TRUE(setup->haveExactSolutionPath());
+    const Outcome stock{setup, nullptr, ob::PlannerStatus::EXACT_SOLUTION};
+    EXPECT_NE(holeReached(stock, 0.04, 0.03), "");
 }
 
 TEST(UnionGoal, FallsBackToTheNextHoleWhenTheNearestIsBlocked)
 {
     ompl_semantic_test::ScratchDir dir;
-    // A plate 25 mm above the nearest hole's opening: nothing of it is inside the hole (not occupied) and the
-    // inserted poses fit under it (the peg sticks out by at most 20 mm), but no aligned key configuration above
-    // the opening (the whole peg above it) is free.
-    dir.write("scene.yaml", board("  - name: lid\n    class: ShapedObject\n    mobility: fixed\n"
-                                  "    geometry: {type: box, size: [0.05, 0.04, 0.004]}\n"
-                                  "    pose: {position: [0.09, 0.0, 0.077]}\n"));
+    // A plate 25 mm above the nearest hole's opening (lidAbove): nothing of it is inside the hole (not occupied),
+    // but no aligned key configuration above the opening (the whole peg above it) is free.
+    dir.write("scene.yaml", board(lidAbove("lid", "0.09")));
     const std::string exp = dir.write("exp.yaml", experiment());
     const QuerySetupPtr setup = makeQuerySetup(exp);
     ASSERT_EQ(ranking(*setup->getQuery()), (std::vector<std::string>{"P5", "P4", "P3", "P2"}))

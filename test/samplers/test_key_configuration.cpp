@@ -143,8 +143,8 @@ TEST(KeyConfigurationSampler, HonoursTheTerminationConditionAndGivesUp)
 TEST(KeyConfigurationSampler, AReferenceOrientationGivesTheLeastTurn)
 {
     // Every other candidate takes, of the allowed orientations, the one nearest the reference: the nearest of
-    // the four symmetric targets, or for a free roll the roll that leaves the least rotation, found here by a
-    // fine scan of the roll.
+    // the four symmetric targets, or for a free roll the roll that leaves the least rotation; both found here by a
+    // fine scan of the roll, not from the spec's own targetRotations().
     peg_in_hole::World world;
     auto si = pegWorld(world);
     const Eigen::Quaterniond reference =
@@ -162,17 +162,40 @@ TEST(KeyConfigurationSampler, AReferenceOrientationGivesTheLeastTurn)
         ASSERT_TRUE(sampler.sample(s.get(), ob::plannerNonTerminatingCondition(), 1));
         const Eigen::Quaterniond got = ss::se3Rotation(s.get());
         EXPECT_LE(spec.angularError(got), 1e-9);
-        double best = M_PI;
-        if (spec.rollConstrained())
-            for (const auto &t : spec.targetRotations())
-                best = std::min(best, t.angularDistance(reference));
-        else
-            for (int k = 0; k < 20000; ++k)
+        // The allowed orientations found without the library: the rotation taking the primary body axis to its
+        // target, then every roll about the target; a roll is allowed when it takes the secondary body axis to its
+        // target up to the symmetry (within half the scan's step), or always when the roll is free.
+        const int rolls = 20000;
+        const double step = 2 * M_PI / rolls;
+        const Eigen::Vector3d axis = spec.primary.worldTarget.normalized();
+        const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(spec.primary.bodyAxis, axis);
+        auto allowed = [&](const Eigen::Quaterniond &t) {
+            if (!spec.rollConstrained())
+                return true;
+            const Eigen::Vector3d secondary = (t * spec.secondary->bodyAxis).normalized();
+            for (unsigned k = 0; k < spec.symmetryOrder; ++k)
             {
-                const double roll = -M_PI + 2 * M_PI * k / 20000.0;
-                const Eigen::Quaterniond t = Eigen::AngleAxisd(roll, -Eigen::Vector3d::UnitZ()) * spec.targetRotations().front();
-                best = std::min(best, t.angularDistance(reference));
+                const Eigen::Vector3d image = Eigen::AngleAxisd(2 * M_PI * k / spec.symmetryOrder, axis) *
+                                              spec.secondary->worldTarget.normalized();
+                if (std::atan2(secondary.cross(image).norm(), secondary.dot(image)) <= 0.5 * step + 1e-12)
+                    return true;
             }
+            return false;
+        };
+        double best = M_PI;
+        int allowedRolls = 0;
+        for (int k = 0; k < rolls; ++k)
+        {
+            const Eigen::Quaterniond t = Eigen::AngleAxisd(-M_PI + step * k, axis) * tilt;
+            if (!allowed(t))
+                continue;
+            ++allowedRolls;
+            best = std::min(best, t.angularDistance(reference));
+        }
+        // A constrained roll leaves one or two scanned rolls per symmetric target, a free one every roll.
+        if (spec.rollConstrained())
+            EXPECT_LE(allowedRolls, 2 * static_cast<int>(spec.symmetryOrder));
+        EXPECT_GE(allowedRolls, static_cast<int>(std::max(1u, spec.symmetryOrder)));
         EXPECT_NEAR(got.angularDistance(reference), best, 1e-3) << "symmetry order " << spec.symmetryOrder;
         EXPECT_LT(best, M_PI / 2);
     }

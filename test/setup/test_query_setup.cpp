@@ -30,8 +30,10 @@ namespace
 }  // namespace
 
 // OMPL 1.5.2's SimpleSetup makes its path simplifier only in setGoal() and friends, which a QuerySetup never
-// called: Benchmark with its default Request (simplify = true) crashed on the first solved run.
-TEST(QuerySetup, BenchmarkWithOmplsDefaultRequestSimplifiesEverySolution)
+// called: Benchmark with its default Request (simplify = true) crashed on the first solved run. Every run of GTO
+// and GO is simplified; only GTO's simplified paths are required correct (OMPL's check and the re-validation): GO's
+// are computed and counted, not asserted (issue 25).
+TEST(QuerySetup, BenchmarkWithOmplsDefaultRequestSimplifiesEverySolutionAndOnlyGtosAreCheckedCorrect)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     QuerySetupPtr setup = makeQuerySetup(source("config/shape_sorter_plan.yaml"), "insert_o4");

@@ -166,8 +166,9 @@ TEST_P(FactoryAgreement, RandomTranslationsThroughTheHole)
 {
     const std::string dir = std::string(OMPL_SEMANTIC_SHARED_DIR) + "/external/isaacgymenvs-factory/";
     const std::string pegFile = dir + GetParam().first, holeFile = dir + GetParam().second;
-    if (!std::filesystem::exists(pegFile) || !std::filesystem::exists(holeFile))
-        GTEST_SKIP() << "the Factory meshes are not in " << dir;
+    // Missing meshes fail the test, as they fail the other Factory tests: a skip would pass unnoticed in CI.
+    ASSERT_TRUE(std::filesystem::exists(pegFile) && std::filesystem::exists(holeFile))
+        << "the Factory meshes are not in " << dir << " (../shared/external, see config/external/)";
     // Peg: axis +z, z in [0, 0.05]; hole part: 25 x 25 x 9 mm, a through hole on the z axis, top at z = 0.009.
     const TriangleMesh peg = loadMeshFile(pegFile), hole = loadMeshFile(holeFile);
     const Scene s = scene({body("hole", hole, at({0, 0, 0}), false)}, body("peg", peg, at({0, 0, 0.1}), true),

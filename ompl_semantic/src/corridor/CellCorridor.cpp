@@ -151,95 +151,123 @@ namespace ompl_semantic
             return out;
         }
 
-        std::vector<Eigen::Vector3d> findCorridor(const FreeSpace &space, const PlaceCellGraph &graph,
-                                                  const CorridorRequest &request, CorridorStats *stats)
+        namespace
         {
-            CorridorStats local;
-            CorridorStats &st = stats ? *stats : local;
-            const std::vector<Cell> &cells = space.cells();
-            const std::vector<int> &placeCells = graph.cells();
-            if (placeCells.empty())
-                return {};
-
-            // Nodes: 0 = from, 1 = to, 2 + i = placeCells[i].
             constexpr int startNode = 0, goalNode = 1;
-            const std::size_t n = placeCells.size() + 2;
-            std::unordered_map<int, int> nodeOf;
-            nodeOf.reserve(placeCells.size());
-            for (std::size_t i = 0; i < placeCells.size(); ++i)
-                nodeOf.emplace(placeCells[i], static_cast<int>(i + 2));
-            std::vector<Eigen::Vector3d> positions(n);
-            positions[startNode] = request.from;
-            positions[goalNode] = request.to;
-            for (std::size_t i = 0; i < placeCells.size(); ++i)
-                positions[i + 2] = cells[static_cast<std::size_t>(placeCells[i])].box.center();
-            auto position = [&](int v) -> const Eigen::Vector3d & { return positions[static_cast<std::size_t>(v)]; };
-            std::vector<signed char> valid(n, 0);  // 0 unknown, 1 valid, -1 invalid
-            valid[startNode] = valid[goalNode] = 1;
-            auto nodeValid = [&](int v) {
-                signed char &s = valid[static_cast<std::size_t>(v)];
-                if (s == 0)
-                {
-                    const Eigen::Vector3d &p = position(v);
-                    const Eigen::AlignedBox3d &cell = cells[static_cast<std::size_t>(placeCells[static_cast<std::size_t>(v - 2)])].box;
-                    if (!request.bodyBox.isEmpty() &&
-                        cell.contains(Eigen::AlignedBox3d(p + request.bodyBox.min(), p + request.bodyBox.max())))
-                        s = 1;
-                    else
-                    {
-                        ++st.pointChecks;
-                        s = request.pointValid(p) ? 1 : -1;
-                    }
-                }
-                return s > 0;
-            };
-            // The nearest cells of an end point (the body's own volume there is no free cell, and the centres right
-            // next to it may be in collision): in order of distance from the point, until `attach` of them are
-            // valid, looking at 8 x `attach` at most.
-            auto nearest = [&](const Eigen::Vector3d &p) {
-                std::vector<int> out;
-                for (int c : nearestCells(space, graph, p, 8 * request.attach))
-                    if (out.size() < request.attach && nodeValid(nodeOf.at(c)))
-                        out.push_back(nodeOf.at(c));
-                std::sort(out.begin(), out.end());
-                return out;
-            };
-            const std::vector<int> startAttach = nearest(request.from), goalAttach = nearest(request.to);
-            std::vector<std::vector<int>> adjacency(n);
-            std::vector<char> adjacencyDone(n, 0);
-            auto neighboursOf = [&](int v) -> const std::vector<int> & {
-                if (adjacencyDone[static_cast<std::size_t>(v)])
-                    return adjacency[static_cast<std::size_t>(v)];
-                std::vector<int> &out = adjacency[static_cast<std::size_t>(v)];
-                if (v == startNode)
-                    out = startAttach;
-                else if (v != goalNode)
-                {
-                    for (int c : graph.neighbours(placeCells[static_cast<std::size_t>(v - 2)]))
-                        out.push_back(nodeOf.at(c));
-                    if (std::binary_search(goalAttach.begin(), goalAttach.end(), v))
-                        out.push_back(goalNode);
-                }
-                adjacencyDone[static_cast<std::size_t>(v)] = 1;
-                return out;
-            };
 
-            auto edgeKey = [](int a, int b) { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); };
-            std::unordered_set<std::uint64_t> invalidEdges, validEdges;
+            using EdgeSet = std::unordered_set<std::uint64_t>;
 
-            const double inf = std::numeric_limits<double>::infinity();
-            std::vector<double> g(n, inf);
-            std::vector<int> parent(n, -1);
-            std::vector<char> closed(n, 0);
-            const Eigen::Vector3d goal = request.to;
-            const double greed = std::max(1.0, request.greed);
-            while (!request.stop())
+            std::uint64_t edgeKey(int a, int b)
             {
-                // A* over the valid nodes and the edges not known invalid.
-                ++st.searches;
-                std::fill(g.begin(), g.end(), inf);
-                std::fill(parent.begin(), parent.end(), -1);
-                std::fill(closed.begin(), closed.end(), 0);
+                return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+            }
+
+            /** The graph a corridor is searched in: node 0 is the request's \a from, node 1 its \a to, node 2 + i the
+                centre of the place's i-th free cell. Whether a node is valid and which nodes are its neighbours are
+                found on first use. */
+            class CorridorGraph
+            {
+            public:
+                CorridorGraph(const FreeSpace &space, const PlaceCellGraph &graph, const CorridorRequest &request,
+                              CorridorStats &stats)
+                  : space_(space), graph_(graph), request_(request), stats_(stats), positions_(graph.cells().size() + 2),
+                    valid_(positions_.size(), 0), adjacency_(positions_.size()), adjacencyDone_(positions_.size(), 0)
+                {
+                    const std::vector<int> &cells = graph.cells();
+                    nodeOf_.reserve(cells.size());
+                    for (std::size_t i = 0; i < cells.size(); ++i)
+                        nodeOf_.emplace(cells[i], static_cast<int>(i + 2));
+                    positions_[startNode] = request.from;
+                    positions_[goalNode] = request.to;
+                    for (std::size_t i = 0; i < cells.size(); ++i)
+                        positions_[i + 2] = space.cells()[static_cast<std::size_t>(cells[i])].box.center();
+                    valid_[startNode] = valid_[goalNode] = 1;
+                    startAttach_ = attachments(request.from);
+                    goalAttach_ = attachments(request.to);
+                }
+
+                std::size_t size() const { return positions_.size(); }
+                const Eigen::Vector3d &position(int v) const { return positions_[static_cast<std::size_t>(v)]; }
+
+                /** The body is collision-free at the node: known without a check when its box there lies inside the
+                    node's free cell, else asked of the request once. */
+                bool valid(int v)
+                {
+                    signed char &s = valid_[static_cast<std::size_t>(v)];
+                    if (s == 0)
+                    {
+                        const Eigen::Vector3d &p = position(v);
+                        const Eigen::AlignedBox3d &cell =
+                            space_.cells()[static_cast<std::size_t>(graph_.cells()[static_cast<std::size_t>(v - 2)])].box;
+                        if (!request_.bodyBox.isEmpty() &&
+                            cell.contains(Eigen::AlignedBox3d(p + request_.bodyBox.min(), p + request_.bodyBox.max())))
+                            s = 1;
+                        else
+                        {
+                            ++stats_.pointChecks;
+                            s = request_.pointValid(p) ? 1 : -1;
+                        }
+                    }
+                    return s > 0;
+                }
+
+                /** The start joins its attachment cells, a cell its face neighbours (and the goal if it is one of the
+                    goal's attachment cells); the goal leads nowhere. */
+                const std::vector<int> &neighbours(int v)
+                {
+                    std::vector<int> &out = adjacency_[static_cast<std::size_t>(v)];
+                    if (adjacencyDone_[static_cast<std::size_t>(v)])
+                        return out;
+                    if (v == startNode)
+                        out = startAttach_;
+                    else if (v != goalNode)
+                    {
+                        for (int c : graph_.neighbours(graph_.cells()[static_cast<std::size_t>(v - 2)]))
+                            out.push_back(nodeOf_.at(c));
+                        if (std::binary_search(goalAttach_.begin(), goalAttach_.end(), v))
+                            out.push_back(goalNode);
+                    }
+                    adjacencyDone_[static_cast<std::size_t>(v)] = 1;
+                    return out;
+                }
+
+            private:
+                /** The nearest cells of an end point (the body's own volume there is no free cell, and the centres right
+                    next to it may be in collision): in order of distance from the point, until `attach` of them are
+                    valid, looking at 8 x `attach` at most. */
+                std::vector<int> attachments(const Eigen::Vector3d &p)
+                {
+                    std::vector<int> out;
+                    for (int c : nearestCells(space_, graph_, p, 8 * request_.attach))
+                        if (out.size() < request_.attach && valid(nodeOf_.at(c)))
+                            out.push_back(nodeOf_.at(c));
+                    std::sort(out.begin(), out.end());
+                    return out;
+                }
+
+                const FreeSpace &space_;
+                const PlaceCellGraph &graph_;
+                const CorridorRequest &request_;
+                CorridorStats &stats_;
+                std::unordered_map<int, int> nodeOf_;
+                std::vector<Eigen::Vector3d> positions_;
+                std::vector<signed char> valid_;  ///< 0 unknown, 1 valid, -1 invalid
+                std::vector<std::vector<int>> adjacency_;
+                std::vector<char> adjacencyDone_;
+                std::vector<int> startAttach_, goalAttach_;
+            };
+
+            /** Weighted A* from the start to the goal node over the valid nodes and the edges not known invalid; the
+                nodes of the path found, empty when there is none or the request stopped. */
+            std::vector<int> searchPath(CorridorGraph &graph, const CorridorRequest &request, const EdgeSet &invalidEdges,
+                                        CorridorStats &st)
+            {
+                const double inf = std::numeric_limits<double>::infinity();
+                std::vector<double> g(graph.size(), inf);
+                std::vector<int> parent(graph.size(), -1);
+                std::vector<char> closed(graph.size(), 0);
+                const Eigen::Vector3d goal = request.to;
+                const double greed = std::max(1.0, request.greed);
                 using Entry = std::pair<double, int>;  // (f, node): ties by node index
                 std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
                 g[startNode] = 0.0;
@@ -265,12 +293,12 @@ namespace ompl_semantic
                         if (request.stop())
                             return {};
                     }
-                    const Eigen::Vector3d &pu = position(u);
-                    for (int v : neighboursOf(u))
+                    const Eigen::Vector3d &pu = graph.position(u);
+                    for (int v : graph.neighbours(u))
                     {
-                        if (closed[static_cast<std::size_t>(v)] || invalidEdges.count(edgeKey(u, v)) || !nodeValid(v))
+                        if (closed[static_cast<std::size_t>(v)] || invalidEdges.count(edgeKey(u, v)) || !graph.valid(v))
                             continue;
-                        const Eigen::Vector3d &pv = position(v);
+                        const Eigen::Vector3d &pv = graph.position(v);
                         const double cost = g[static_cast<std::size_t>(u)] + (pv - pu).norm();
                         if (cost < g[static_cast<std::size_t>(v)])
                         {
@@ -286,31 +314,45 @@ namespace ompl_semantic
                 for (int v = goalNode; v != -1; v = parent[static_cast<std::size_t>(v)])
                     nodes.push_back(v);
                 std::reverse(nodes.begin(), nodes.end());
-                // Check every segment of the path (a segment costs about what a search step does); the invalid ones
-                // are removed and the search runs again.
-                bool allValid = true;
+                return nodes;
+            }
+
+            enum class Segments
+            {
+                Valid,
+                Invalid,  ///< at least one, now in the invalid edges
+                Stopped
+            };
+
+            /** Checks every segment of the path not known valid (a segment costs about what a search step does) and
+                records each answer. */
+            Segments checkSegments(const CorridorGraph &graph, const CorridorRequest &request, const std::vector<int> &nodes,
+                                   EdgeSet &validEdges, EdgeSet &invalidEdges, CorridorStats &st)
+            {
+                Segments result = Segments::Valid;
                 for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
                 {
                     const std::uint64_t k = edgeKey(nodes[i], nodes[i + 1]);
                     if (validEdges.count(k))
                         continue;
                     if (request.stop())
-                        return {};
+                        return Segments::Stopped;
                     ++st.segmentChecks;
-                    if (request.segmentValid(position(nodes[i]), position(nodes[i + 1]), nodes[i] == startNode))
+                    if (request.segmentValid(graph.position(nodes[i]), graph.position(nodes[i + 1]), nodes[i] == startNode))
                         validEdges.insert(k);
                     else
                     {
                         invalidEdges.insert(k);
-                        allValid = false;
+                        result = Segments::Invalid;
                     }
                 }
-                if (!allValid)
-                    continue;
-                // Greedy shortcuts: from each kept point, the farthest later point in a valid straight segment.
-                std::vector<Eigen::Vector3d> points;
-                for (int v : nodes)
-                    points.push_back(position(v));
+                return result;
+            }
+
+            /** Greedy shortcuts: from each kept point, the farthest later point in a valid straight segment. */
+            std::vector<Eigen::Vector3d> shortcut(const std::vector<Eigen::Vector3d> &points, const CorridorRequest &request,
+                                                  CorridorStats &st)
+            {
                 std::vector<Eigen::Vector3d> out{points.front()};
                 std::size_t i = 0;
                 while (i + 1 < points.size())
@@ -329,6 +371,35 @@ namespace ompl_semantic
                     i = next;
                 }
                 return out;
+            }
+        }  // namespace
+
+        std::vector<Eigen::Vector3d> findCorridor(const FreeSpace &space, const PlaceCellGraph &graph,
+                                                  const CorridorRequest &request, CorridorStats *stats)
+        {
+            CorridorStats local;
+            CorridorStats &st = stats ? *stats : local;
+            if (graph.cells().empty())
+                return {};
+            CorridorGraph nodes(space, graph, request, st);
+            EdgeSet invalidEdges, validEdges;
+            // Lazy search: the path through the valid nodes, then its segments; an invalid one is removed and the
+            // search runs again.
+            while (!request.stop())
+            {
+                ++st.searches;
+                const std::vector<int> path = searchPath(nodes, request, invalidEdges, st);
+                if (path.empty())
+                    return {};
+                const Segments segments = checkSegments(nodes, request, path, validEdges, invalidEdges, st);
+                if (segments == Segments::Stopped)
+                    return {};
+                if (segments == Segments::Invalid)
+                    continue;
+                std::vector<Eigen::Vector3d> points;
+                for (int v : path)
+                    points.push_back(nodes.position(v));
+                return shortcut(points, request, st);
             }
             return {};
         }

@@ -17,6 +17,7 @@
 #include "ompl_semantic/corridor/CellCorridor.h"
 #include "ompl_semantic/environment/CollisionWorld.h"
 #include "ompl_semantic/planners/CountingSampler.h"
+#include "ompl_semantic/planners/KeyMotions.h"
 #include "ompl_semantic/planners/OmplQuirks.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/query/QueryFunnel.h"
@@ -49,7 +50,71 @@ namespace ompl_semantic
         {
             return attempts == 0 ? std::numeric_limits<unsigned>::max() : attempts;
         }
+
+        /** The query's goal places; a query built by hand may carry only the single-place fields: that place,
+            copied into \a own, is the one candidate. */
+        const std::vector<GoalCandidate> &candidatesOf(const PathPlanningQuery &q, std::vector<GoalCandidate> &own)
+        {
+            if (!q.candidates.empty())
+                return q.candidates;
+            GoalCandidate c;
+            c.place = q.goalPlace;
+            c.placeIndex = q.goalPlaceIndex;
+            c.constraints = q.constraints;
+            c.region = q.region;
+            c.clearance = q.clearance;
+            own.push_back(std::move(c));
+            return own;
+        }
+
+        /** A through hole entered aligned at a border, until it is crossed. */
+        struct ThroughHoleEntry
+        {
+            InsertionRegion region;  ///< its axis from the opening entered, aligned as the passage's constraints say
+            const PassageSpec *passage = nullptr;
+        };
+
+        /** Entering the through hole \a next (\a passage) across \a border, along the direction of travel whichever of
+            its openings that is; the leading point is the goal region's. */
+        ThroughHoleEntry throughHoleEntry(const Border &border, int next, const PassageSpec &passage,
+                                          const InsertionRegion &goalRegion)
+        {
+            ThroughHoleEntry in;
+            in.passage = &passage;
+            in.region.openingCenter = border.center;
+            in.region.into = border.placeB == next ? border.normal : Eigen::Vector3d(-border.normal);
+            in.region.leadBody = goalRegion.leadBody;
+            in.region.orientation = passage.orientation;
+            in.region.orientation.primary.worldTarget = in.region.into;
+            return in;
+        }
     }  // namespace
+
+    /** What the steps of the plan to one goal place carry from one to the next. */
+    struct MultiLevelPlanner::CandidateRun
+    {
+        CandidateRun(const ob::SpaceInformationPtr &si, const PathPlanningQuery &query, const GoalCandidate &goalPlace,
+                     ob::GoalPtr goal, const RigidBody &body)
+          : q(query), target(goalPlace), targetGoal(std::move(goal)), object(body),
+            path(std::make_shared<og::PathGeometric>(si, query.getStartState(0))), current(si->getStateSpace())
+        {
+            const Eigen::Vector3d pointing = target.region.leadBody.normalized();
+            objectLength = object.extentAlong(pointing) + object.extentAlong(-pointing);
+            clearance = std::max(target.clearance, 1e-5);
+            si->getStateSpace()->copyState(current.get(), query.getStartState(0));
+        }
+
+        const PathPlanningQuery &q;
+        const GoalCandidate &target;
+        const ob::GoalPtr targetGoal;  ///< the goal of the last step
+        const RigidBody &object;
+        double objectLength = 0.0;  ///< along its pointing direction
+        double clearance = 0.0;     ///< in the goal place, at least 10 um
+        std::shared_ptr<og::PathGeometric> path;  ///< from the start to where the steps so far got
+        ob::ScopedState<> current;                ///< the end of path
+        std::optional<ThroughHoleEntry> entry;    ///< the through hole entered aligned at the last border
+        int keysFound = 0, innerSteps = 0;
+    };
 
     StrategyOptions strategyOptions(const std::string &strategy)
     {
@@ -357,40 +422,29 @@ namespace ompl_semantic
                                                 const ob::GoalPtr &goal) { return solveTo(sub, *q, c, goal); });
     }
 
+    double MultiLevelPlanner::candidateShare(std::size_t k, std::size_t n, double elapsed) const
+    {
+        if (k + 1 == n)
+            return 0.0;  // the last has whatever remains
+        return candidateTime_ > 0 ? candidateTime_
+               : timeLimit_ > 0   ? std::max(0.0, timeLimit_ - elapsed) / static_cast<double>(n - k)
+                                  : 1.0;
+    }
+
     ob::PlannerStatus MultiLevelPlanner::tryCandidates(const ob::PlannerTerminationCondition &ptc,
                                                        const PathPlanningQuery &query, const Attempt &attempt)
     {
-        const PathPlanningQuery *q = &query;
-        // A query built by hand may carry only the single-place fields: that place is the one candidate.
         std::vector<GoalCandidate> own;
-        const std::vector<GoalCandidate> *candidates = &q->candidates;
-        if (candidates->empty())
-        {
-            GoalCandidate c;
-            c.place = q->goalPlace;
-            c.placeIndex = q->goalPlaceIndex;
-            c.constraints = q->constraints;
-            c.region = q->region;
-            c.clearance = q->clearance;
-            own.push_back(std::move(c));
-            candidates = &own;
-        }
-        const std::size_t n = candidates->size();
+        const std::vector<GoalCandidate> &candidates = candidatesOf(query, own);
+        const std::size_t n = candidates.size();
         properties_["goal candidates INTEGER"] = std::to_string(n);
         const auto t0 = std::chrono::steady_clock::now();
         ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
         for (std::size_t k = 0; k < n; ++k)
         {
-            const GoalCandidate &c = (*candidates)[k];
+            const GoalCandidate &c = candidates[k];
             const bool last = k + 1 == n;
-            // The candidates in rank order, each with its share of the time: what the candidate_time parameter
-            // gives, else an equal share of what remains of the planner's own time limit, else 1 s; the last one
-            // has whatever remains.
-            double share = 0.0;
-            if (!last)
-                share = candidateTime_ > 0   ? candidateTime_
-                        : timeLimit_ > 0     ? std::max(0.0, timeLimit_ - seconds(t0)) / static_cast<double>(n - k)
-                                             : 1.0;
+            const double share = candidateShare(k, n, seconds(t0));
             if (n > 1)
             {
                 char budget[48] = "";
@@ -419,7 +473,7 @@ namespace ompl_semantic
             const std::string tried = properties_["goal candidates tried INTEGER"];
             properties_ = kept;
             properties_["goal candidates tried INTEGER"] = tried;
-            stepReports_.push_back("goal place " + c.place + " failed: falling back to " + (*candidates)[k + 1].place);
+            stepReports_.push_back("goal place " + c.place + " failed: falling back to " + candidates[k + 1].place);
         }
         return status;
     }
@@ -432,52 +486,19 @@ namespace ompl_semantic
         return *graph;
     }
 
-    MultiLevelPlanner::Turn MultiLevelPlanner::turnTowards(const ob::PlannerTerminationCondition &ptc, int place,
-                                                           const ob::State *current, const Eigen::Quaterniond &orientation,
-                                                           ob::State *moved, ob::State *turned)
+    void MultiLevelPlanner::addToProperty(const std::string &name, std::size_t value)
     {
-        // Turned on the spot when that is free, every later motion is a translation, checked exactly and cheaply
-        // (SweptMotionValidator); a motion that turns on the way is checked by conservative advancement, in steps
-        // as short as the clearance near the opening. Else (a peg lying on a shelf cannot stand up where it lies)
-        // turned at the centre of one of the nearest free cells, reached by a translation.
-        const Eigen::Isometry3d from = stateToPose(current);
-        Eigen::Isometry3d pose = from;
-        pose.linear() = orientation.toRotationMatrix();
-        poseToState(pose, turned);
-        if (si_->isValid(turned) && si_->checkMotion(current, turned))
-            return Turn::OnTheSpot;
-        const FreeSpace &fs = env_->freeSpace();
-        for (int c : corridor::nearestCells(fs, cellGraph(place), from.translation(), 64))
-        {
-            if (ptc)
-                return Turn::Stopped;
-            Eigen::Isometry3d there = from;
-            there.translation() = fs.cells()[static_cast<std::size_t>(c)].box.center();
-            poseToState(there, moved);
-            pose.translation() = there.translation();
-            poseToState(pose, turned);
-            if (si_->isValid(moved) && si_->isValid(turned) && si_->checkMotion(current, moved) &&
-                si_->checkMotion(moved, turned))
-                return Turn::AtAFreeCell;
-        }
-        return Turn::None;
+        const auto it = properties_.find(name);
+        properties_[name] = std::to_string((it == properties_.end() ? 0 : std::stoull(it->second)) + value);
     }
 
     bool MultiLevelPlanner::keyStep(const ob::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
                                     ob::State *current, const ob::State *key, og::PathGeometric &path,
                                     std::string &report)
     {
-        const FreeSpace &fs = env_->freeSpace();
         const ob::StateSpacePtr space = si_->getStateSpace();
-        const Eigen::Isometry3d keyPose = stateToPose(key);
-        const Eigen::Quaterniond turned(keyPose.linear());
-        ob::ScopedState<> a(space), b(space);
-        auto at = [&](const Eigen::Vector3d &p, ob::State *s) {
-            Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-            pose.linear() = turned.toRotationMatrix();
-            pose.translation() = p;
-            poseToState(pose, s);
-        };
+        const KeyMotions motions(si_, env_->freeSpace());
+        const Eigen::Quaterniond turned(stateToPose(key).linear());
         auto finish = [&](std::vector<const ob::State *> states, const std::string &how) {
             for (const ob::State *s : states)
                 path.append(s);
@@ -486,11 +507,15 @@ namespace ompl_semantic
             report = how;
             return true;
         };
+        // Where the body turns (the place's cells are looked at only when it cannot turn on the spot).
         ob::ScopedState<> turnedStart(space), moved(space);
-        const Turn turn = turnTowards(ptc, place, current, turned, moved.get(), turnedStart.get());
-        if (turn == Turn::Stopped)
+        const KeyMotions::Turn turn =
+            motions.turnOnTheSpot(current, turned, turnedStart.get())
+                ? KeyMotions::Turn::OnTheSpot
+                : motions.turnAtAFreeCell(ptc, cellGraph(place), current, turned, moved.get(), turnedStart.get());
+        if (turn == KeyMotions::Turn::Stopped)
             return false;
-        const bool turnFirst = turn != Turn::None, moveFirst = turn == Turn::AtAFreeCell;
+        const bool turnFirst = turn != KeyMotions::Turn::None, moveFirst = turn == KeyMotions::Turn::AtAFreeCell;
         std::vector<const ob::State *> prefix;
         std::string how;
         if (moveFirst)
@@ -510,45 +535,22 @@ namespace ompl_semantic
             return false;
 
         // Out of sight (a wall, a roof on the way): the body, turned, follows the centres of the place's free cells.
-        const corridor::PlaceCellGraph &graph = cellGraph(place);
-        const ob::State *start = turnFirst ? turnedStart.get() : current;
-        corridor::CorridorRequest request;
-        request.from = stateToPose(start).translation();
-        request.to = keyPose.translation();
-        request.pointValid = [&](const Eigen::Vector3d &p) {
-            at(p, a.get());
-            return si_->isValid(a.get());
-        };
-        request.segmentValid = [&](const Eigen::Vector3d &p, const Eigen::Vector3d &q, bool fromStart) {
-            if (fromStart)
-                space->copyState(a.get(), start);
-            else
-                at(p, a.get());
-            at(q, b.get());
-            return si_->checkMotion(a.get(), b.get());
-        };
-        request.stop = [&ptc] { return static_cast<bool>(ptc); };
-        for (const Eigen::Vector3d &v : object.mesh.vertices)
-            request.bodyBox.extend(turned * v);
         corridor::CorridorStats stats;
-        const std::vector<Eigen::Vector3d> points = corridor::findCorridor(fs, graph, request, &stats);
+        const std::vector<Eigen::Vector3d> points =
+            motions.corridor(ptc, cellGraph(place), object, turnFirst ? turnedStart.get() : current, key, stats);
         // Summed over the steps of the run that searched a corridor.
-        auto add = [this](const std::string &name, std::size_t value) {
-            const auto it = properties_.find(name);
-            properties_[name] = std::to_string((it == properties_.end() ? 0 : std::stoull(it->second)) + value);
-        };
-        add("corridor searches INTEGER", stats.searches);
-        add("corridor segment checks INTEGER", stats.segmentChecks);
-        add("corridor point checks INTEGER", stats.pointChecks);
+        addToProperty("corridor searches INTEGER", stats.searches);
+        addToProperty("corridor segment checks INTEGER", stats.segmentChecks);
+        addToProperty("corridor point checks INTEGER", stats.pointChecks);
         *samples_ += stats.pointChecks;
         if (points.size() < 2)
             return false;
-        add("corridor steps INTEGER", 1);
+        addToProperty("corridor steps INTEGER", 1);
         std::vector<ob::ScopedState<>> inner;
         for (std::size_t i = 1; i + 1 < points.size(); ++i)
         {
             inner.emplace_back(space);
-            at(points[i], inner.back().get());
+            KeyMotions::at(points[i], turned, inner.back().get());
         }
         for (const auto &st : inner)
             prefix.push_back(st.get());
@@ -557,26 +559,20 @@ namespace ompl_semantic
                                   env_->scene().places[static_cast<std::size_t>(place)].name);
     }
 
-    ob::PlannerStatus MultiLevelPlanner::solveTo(const ob::PlannerTerminationCondition &ptc, const PathPlanningQuery &query,
-                                                 const GoalCandidate &target, const ob::GoalPtr &targetGoal)
+    std::vector<MultiLevelPlanner::Step> MultiLevelPlanner::coarsePlan(const PathPlanningQuery &q,
+                                                                       const GoalCandidate &target)
     {
-        const PathPlanningQuery *q = &query;
-        const Scene &scene = env_->scene();
         const FreeSpace &fs = env_->freeSpace();
-        const ob::StateSpacePtr space = si_->getStateSpace();
-        auto counter = samples_;
-
-        const Eigen::Vector3d goalPos = goalPosition(target.region);
-        const std::vector<int> path = fs.topologicalPath(q->start.translation(), q->startPlaceIndex, goalPos,
+        const std::vector<int> path = fs.topologicalPath(q.start.translation(), q.startPlaceIndex, goalPosition(target.region),
                                                          target.placeIndex, [this](int p) { return placeCost(p); });
+        std::vector<Step> steps;
         if (path.empty())
         {
             stepReports_.push_back("coarse plan: the topological graph does not connect " +
-                                   scene.places[q->startPlaceIndex].name + " to " + target.place);
-            return ob::PlannerStatus::INVALID_GOAL;
+                                   env_->scene().places[q.startPlaceIndex].name + " to " + target.place);
+            return steps;
         }
-        std::vector<Step> steps;
-        int place = q->startPlaceIndex;
+        int place = q.startPlaceIndex;
         for (int b : path)
         {
             if (b < 0)
@@ -586,206 +582,204 @@ namespace ompl_semantic
             place = bd.placeA == place ? bd.placeB : bd.placeA;
         }
         steps.push_back({target.placeIndex, -1});
+        return steps;
+    }
+
+    ob::PlannerStatus MultiLevelPlanner::solveTo(const ob::PlannerTerminationCondition &ptc, const PathPlanningQuery &q,
+                                                 const GoalCandidate &target, const ob::GoalPtr &targetGoal)
+    {
+        const std::vector<Step> steps = coarsePlan(q, target);
+        if (steps.empty())
+            return ob::PlannerStatus::INVALID_GOAL;
         properties_["topological steps INTEGER"] = std::to_string(steps.size());
-
-        const RigidBody &object = *scene.body(q->object);
-        const Eigen::Vector3d pointing = target.region.leadBody.normalized();
-        const double objectLength = object.extentAlong(pointing) + object.extentAlong(-pointing);
-
-        auto result = std::make_shared<og::PathGeometric>(si_, pdef_->getStartState(0));
-        ob::ScopedState<> current(space);
-        space->copyState(current.get(), pdef_->getStartState(0));
-        int keysFound = 0, innerSteps = 0;
-        const double clearance = std::max(target.clearance, 1e-5);
-        // The through hole entered aligned at the last border, until it is crossed.
-        struct Entry
-        {
-            InsertionRegion region;
-            const PassageSpec *passage = nullptr;
-        };
-        std::optional<Entry> entry;
-
+        CandidateRun run(si_, q, target, targetGoal, *env_->scene().body(q.object));
         for (std::size_t i = 0; i < steps.size(); ++i)
         {
-            const Step &st = steps[i];
-            const std::string label = "step " + std::to_string(i + 1);
-            const auto t = std::chrono::steady_clock::now();
-            auto fail = [&](const std::string &why, ob::PlannerStatus status) {
-                properties_["failed step INTEGER"] = std::to_string(i + 1);
-                properties_[label + " time REAL"] = std::to_string(seconds(t));
-                stepReports_.push_back(label + ": " + why);
-                return ptc ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : status;
-            };
-            // Step goal.
-            ob::GoalPtr goal;
-            ob::ScopedState<> key(space);
-            if (st.border >= 0 && entry && entry->passage && entry->passage->placeIndex == st.place)
-            {
-                // Crossing a through hole entered aligned: straight along its axis until the whole object is past
-                // the far opening, with the checks of the final insertion.
-                const Border &bd = fs.borders()[st.border];
-                const Entry in = *entry;
-                entry.reset();
-                const double margin = std::max(2.0 * std::max(in.passage->clearance, 1e-5), 1e-3);
-                const Eigen::Quaterniond rotation(stateToPose(current.get()).linear());
-                bool exitValid = false;
-                for (double m : {margin, 0.5 * margin, 0.25 * margin})
-                {
-                    poseToState(in.region.pose(in.passage->length + objectLength + m, rotation), key.get());
-                    if ((exitValid = si_->isValid(key.get())))
-                        break;
-                }
-                if (!exitValid)
-                    return fail("crossing " + in.passage->place + ": every configuration just past its far opening " +
-                                    bd.name + " is in collision",
-                                ob::PlannerStatus::ABORT);
-                if (si_->checkMotion(current.get(), key.get()))
-                {
-                    result->append(key.get());
-                    space->copyState(current.get(), key.get());
-                    properties_[label + " time REAL"] = std::to_string(seconds(t));
-                    stepReports_.push_back(label + ": straight through " + in.passage->place + " along its axis, out of " +
-                                           bd.name);
-                    continue;
-                }
-                goal = std::make_shared<ob::GoalState>(si_);
-                goal->as<ob::GoalState>()->setState(key);
-                goal->as<ob::GoalState>()->setThreshold(1e-9);
-            }
-            else if (st.border >= 0)
-            {
-                const Border &bd = fs.borders()[st.border];
-                const int next = bd.placeA == st.place ? bd.placeB : bd.placeA;
-                const PassageSpec *passage = q->passage(next);
-                bool found = false;
-                std::uint64_t tries = 0;
-                const bool aligned = options_.keyConfigurations && bd.opening && (next == target.placeIndex || passage);
-                if (aligned && next == target.placeIndex)
-                    found = alignedKey(target.region, clearance, ptc, current.get(), key.get(), tries);
-                else if (aligned)
-                {
-                    Entry in;
-                    in.passage = passage;
-                    in.region.openingCenter = bd.center;
-                    in.region.into = bd.placeB == next ? bd.normal : Eigen::Vector3d(-bd.normal);
-                    in.region.leadBody = target.region.leadBody;
-                    in.region.orientation = passage->orientation;
-                    // Enter along the direction of travel, whichever opening it is.
-                    in.region.orientation.primary.worldTarget = in.region.into;
-                    found = alignedKey(in.region, std::max(passage->clearance, 1e-5), ptc, current.get(), key.get(), tries);
-                    entry = in;
-                }
-                else
-                    found = randomKey(bd, ptc, key.get(), tries);
-                properties_["key configuration " + std::to_string(i + 1) + " found BOOLEAN"] = found ? "1" : "0";
-                // Each try is a configuration drawn (and checked): it counts as a sample, as the tree's do.
-                properties_["key configuration " + std::to_string(i + 1) + " tries INTEGER"] = std::to_string(tries);
-                *samples_ += tries;
-                if (!found)
-                    return fail("no collision-free " + std::string(aligned ? "aligned " : "") +
-                                    "configuration found at border " + bd.name + " in " + std::to_string(tries) +
-                                    " tries" + (ptc ? " (time limit)" : " (key_attempts)"),
-                                ob::PlannerStatus::ABORT);
-                ++keysFound;
-                goal = std::make_shared<ob::GoalState>(si_);
-                goal->as<ob::GoalState>()->setState(key);
-                goal->as<ob::GoalState>()->setThreshold(1e-9);
-            }
-            else
-                goal = targetGoal;
-
-            const bool goalStep = st.border < 0;
-            // Drawn here whether or not the step needs the inner planner, so that a seed gives the same path as
-            // before the region was built only for the inner planner.
-            const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
-            if (!goalStep && options_.keyConfigurations)
-            {
-                // The key configuration may be in plain sight, or out of sight behind a wall.
-                const ob::State *target = goal->as<ob::GoalState>()->getState();
-                std::string how;
-                if (keyStep(ptc, object, st.place, current.get(), target, *result, how))
-                {
-                    properties_[label + " time REAL"] = std::to_string(seconds(t));
-                    stepReports_.push_back(label + ": " + how + " to the key configuration at border " +
-                                           fs.borders()[st.border].name);
-                    continue;
-                }
-            }
-            if (goalStep && options_.keyConfigurations)
-            {
-                // From a key configuration the insertion is a straight motion along the hole's axis: try it first.
-                const Eigen::Isometry3d from = stateToPose(current.get());
-                ob::ScopedState<> end(space);
-                bool direct = false;
-                for (double f : {0.9, 0.7, 0.5})
-                {
-                    const double depth = target.region.minDepth + f * (target.region.maxDepth - target.region.minDepth);
-                    poseToState(target.region.pose(depth, Eigen::Quaterniond(from.linear())), end.get());
-                    if (goal->isSatisfied(end.get()) && si_->isValid(end.get()) && si_->checkMotion(current.get(), end.get()))
-                    {
-                        direct = true;
-                        break;
-                    }
-                    if (ptc)
-                        break;
-                }
-                if (direct)
-                {
-                    result->append(end.get());
-                    properties_[label + " time REAL"] = std::to_string(seconds(t));
-                    stepReports_.push_back(label + ": straight insertion into " + target.place + " from the key configuration");
-                    continue;
-                }
-            }
-            // The inner planner samples in the place crossed: a box per free cell of it, built only now (the open
-            // space above a board of a thousand holes has tens of thousands of cells, and the straight motions
-            // above usually make the step without it).
-            samplers::RegionSpec region;
-            samplers::Place sp;
-            // For the goal place, the cells bound the object's leading point; shift them to bound its origin.
-            const Eigen::Vector3d shift =
-                goalStep ? Eigen::Vector3d(-(target.region.into * target.region.leadBody.norm())) : Eigen::Vector3d::Zero();
-            for (int c : fs.placeCells(st.place))
-                sp.cells.push_back({fs.cells()[c].box.min() + shift, fs.cells()[c].box.max() + shift});
-            region.places.push_back(std::move(sp));
-            region.fallbackProbability = goalStep ? 0.02 : 0.05;
-            if (options_.funnel)
-                region.orientation = funnelSpec(*q, target);  // the region sampler uses its orientation part only
-            ob::StateSamplerAllocator alloc;
-            if (region.places.front().cells.empty())
-                alloc = [](const ob::StateSpace *s) { return s->allocDefaultStateSampler(); };
-            else
-                alloc = samplers::RegionSampler::allocator(std::move(region), seed);
-            space->setStateSamplerAllocator([alloc, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
-                return std::make_shared<CountingSampler>(s, alloc(s), counter);
-            });
-            auto sub = std::make_shared<ob::ProblemDefinition>(si_);
-            sub->addStartState(current.get());
-            sub->setGoal(goal);
-            ob::PlannerPtr inner = makeInner();
-            prepareForOmpl152(*inner, sub);
-            inner->setProblemDefinition(sub);
-            inner->setup();
-            ++innerSteps;
-            properties_["inner planner steps INTEGER"] = std::to_string(innerSteps);
-            const ob::PlannerStatus status = inner->solve(ptc);
-            const std::string where = st.border >= 0 ? "border " + fs.borders()[st.border].name : "the goal region in " + target.place;
+            const ob::PlannerStatus status = step(ptc, run, i, steps[i]);
             if (status != ob::PlannerStatus::EXACT_SOLUTION)
-                return fail("crossing " + scene.places[st.place].name + " to " + where + ": " +
-                                innerFailure(inner_, status, ptc),
-                            status);
-            properties_[label + " time REAL"] = std::to_string(seconds(t));
-            auto stepPath = std::static_pointer_cast<og::PathGeometric>(sub->getSolutionPath());
-            for (std::size_t k = 1; k < stepPath->getStateCount(); ++k)
-                result->append(stepPath->getState(k));
-            space->copyState(current.get(), stepPath->getStates().back());
-            stepReports_.push_back(label + ": crossed " + scene.places[st.place].name + " to " + where + " with " +
-                                   inner_ + " (" + std::to_string(stepPath->getStateCount()) + " states)");
+                return status;
         }
-        properties_["key configurations found INTEGER"] = std::to_string(keysFound);
-        properties_["inner planner steps INTEGER"] = std::to_string(innerSteps);
-        pdef_->addSolutionPath(result, false, 0.0, getName());
+        properties_["key configurations found INTEGER"] = std::to_string(run.keysFound);
+        properties_["inner planner steps INTEGER"] = std::to_string(run.innerSteps);
+        pdef_->addSolutionPath(run.path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
+    ob::PlannerStatus MultiLevelPlanner::step(const ob::PlannerTerminationCondition &ptc, CandidateRun &run,
+                                              std::size_t i, const Step &st)
+    {
+        const std::string label = "step " + std::to_string(i + 1);
+        const auto t = std::chrono::steady_clock::now();
+        auto done = [&](const std::string &how) {
+            properties_[label + " time REAL"] = std::to_string(seconds(t));
+            stepReports_.push_back(label + ": " + how);
+            return ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION);
+        };
+        auto fail = [&](const std::string &why, ob::PlannerStatus status) {
+            properties_["failed step INTEGER"] = std::to_string(i + 1);
+            properties_[label + " time REAL"] = std::to_string(seconds(t));
+            stepReports_.push_back(label + ": " + why);
+            return ptc ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : status;
+        };
+        // The step's goal: past the far opening of the through hole being crossed, a key configuration at the
+        // border, or (the last step) the goal region.
+        ob::GoalPtr goal = run.targetGoal;
+        std::string words;
+        if (st.border >= 0)
+        {
+            ob::ScopedState<> key(si_->getStateSpace());
+            const bool crossing = run.entry && run.entry->passage && run.entry->passage->placeIndex == st.place;
+            const StepGoal found =
+                crossing ? crossingGoal(run, st, key.get(), words) : borderKey(ptc, run, i, st, key.get(), words);
+            if (found == StepGoal::Reached)
+                return done(words);
+            if (found == StepGoal::Failed)
+                return fail(words, ob::PlannerStatus::ABORT);
+            goal = std::make_shared<ob::GoalState>(si_);
+            goal->as<ob::GoalState>()->setState(key);
+            goal->as<ob::GoalState>()->setThreshold(1e-9);
+        }
+        // Drawn here whether or not the step needs the inner planner, so that a seed gives the same path as
+        // before the region was built only for the inner planner.
+        const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
+        if (options_.keyConfigurations && st.border >= 0)
+        {
+            // The key configuration may be in plain sight, or out of sight behind a wall.
+            if (keyStep(ptc, run.object, st.place, run.current.get(), goal->as<ob::GoalState>()->getState(), *run.path,
+                        words))
+                return done(words + " to the key configuration at border " + env_->freeSpace().borders()[st.border].name);
+        }
+        if (options_.keyConfigurations && st.border < 0)
+        {
+            // From a key configuration the insertion is a straight motion along the hole's axis: try it first.
+            ob::ScopedState<> end(si_->getStateSpace());
+            if (KeyMotions(si_, env_->freeSpace()).straightInsertion(ptc, run.current.get(), run.target.region, *goal, end.get()))
+            {
+                run.path->append(end.get());
+                return done("straight insertion into " + run.target.place + " from the key configuration");
+            }
+        }
+        const ob::PlannerStatus status = innerStep(ptc, run, st, goal, seed, words);
+        return status == ob::PlannerStatus::EXACT_SOLUTION ? done(words) : fail(words, status);
+    }
+
+    MultiLevelPlanner::StepGoal MultiLevelPlanner::crossingGoal(CandidateRun &run, const Step &st, ob::State *key,
+                                                                std::string &words)
+    {
+        // Crossing a through hole entered aligned: straight along its axis until the whole object is past the far
+        // opening, with the checks of the final insertion.
+        const Border &bd = env_->freeSpace().borders()[st.border];
+        const ThroughHoleEntry in = *run.entry;
+        run.entry.reset();
+        const Eigen::Quaterniond rotation(stateToPose(run.current.get()).linear());
+        if (!KeyMotions(si_, env_->freeSpace()).pastFarOpening(in.region, *in.passage, run.objectLength, rotation, key))
+        {
+            words = "crossing " + in.passage->place + ": every configuration just past its far opening " + bd.name +
+                    " is in collision";
+            return StepGoal::Failed;
+        }
+        if (!si_->checkMotion(run.current.get(), key))
+            return StepGoal::Found;
+        run.path->append(key);
+        si_->getStateSpace()->copyState(run.current.get(), key);
+        words = "straight through " + in.passage->place + " along its axis, out of " + bd.name;
+        return StepGoal::Reached;
+    }
+
+    MultiLevelPlanner::StepGoal MultiLevelPlanner::borderKey(const ob::PlannerTerminationCondition &ptc, CandidateRun &run,
+                                                             std::size_t i, const Step &st, ob::State *key,
+                                                             std::string &words)
+    {
+        const Border &bd = env_->freeSpace().borders()[st.border];
+        const int next = bd.placeA == st.place ? bd.placeB : bd.placeA;
+        const PassageSpec *passage = run.q.passage(next);
+        bool found = false;
+        std::uint64_t tries = 0;
+        // Aligned at the opening of the goal hole or of a through hole the rules constrain; else of random orientation.
+        const bool aligned = options_.keyConfigurations && bd.opening && (next == run.target.placeIndex || passage);
+        if (aligned && next == run.target.placeIndex)
+            found = alignedKey(run.target.region, run.clearance, ptc, run.current.get(), key, tries);
+        else if (aligned)
+        {
+            run.entry = throughHoleEntry(bd, next, *passage, run.target.region);
+            found = alignedKey(run.entry->region, std::max(passage->clearance, 1e-5), ptc, run.current.get(), key, tries);
+        }
+        else
+            found = randomKey(bd, ptc, key, tries);
+        properties_["key configuration " + std::to_string(i + 1) + " found BOOLEAN"] = found ? "1" : "0";
+        // Each try is a configuration drawn (and checked): it counts as a sample, as the tree's do.
+        properties_["key configuration " + std::to_string(i + 1) + " tries INTEGER"] = std::to_string(tries);
+        *samples_ += tries;
+        if (!found)
+        {
+            words = "no collision-free " + std::string(aligned ? "aligned " : "") + "configuration found at border " +
+                    bd.name + " in " + std::to_string(tries) + " tries" + (ptc ? " (time limit)" : " (key_attempts)");
+            return StepGoal::Failed;
+        }
+        ++run.keysFound;
+        return StepGoal::Found;
+    }
+
+    ob::StateSamplerAllocator MultiLevelPlanner::placeSampler(const CandidateRun &run, const Step &st,
+                                                              std::uint_fast32_t seed) const
+    {
+        // The inner planner samples in the place crossed: a box per free cell of it, built only now (the open
+        // space above a board of a thousand holes has tens of thousands of cells, and the straight motions
+        // above usually make the step without it).
+        const FreeSpace &fs = env_->freeSpace();
+        const bool goalStep = st.border < 0;
+        samplers::RegionSpec region;
+        samplers::Place sp;
+        // For the goal place, the cells bound the object's leading point; shift them to bound its origin.
+        const Eigen::Vector3d shift = goalStep ? Eigen::Vector3d(-(run.target.region.into * run.target.region.leadBody.norm()))
+                                               : Eigen::Vector3d::Zero();
+        for (int c : fs.placeCells(st.place))
+            sp.cells.push_back({fs.cells()[c].box.min() + shift, fs.cells()[c].box.max() + shift});
+        region.places.push_back(std::move(sp));
+        region.fallbackProbability = goalStep ? 0.02 : 0.05;
+        if (options_.funnel)
+            region.orientation = funnelSpec(run.q, run.target);  // the region sampler uses its orientation part only
+        ob::StateSamplerAllocator alloc;
+        if (region.places.front().cells.empty())
+            alloc = [](const ob::StateSpace *s) { return s->allocDefaultStateSampler(); };
+        else
+            alloc = samplers::RegionSampler::allocator(std::move(region), seed);
+        auto counter = samples_;
+        return [alloc, counter](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+            return std::make_shared<CountingSampler>(s, alloc(s), counter);
+        };
+    }
+
+    ob::PlannerStatus MultiLevelPlanner::innerStep(const ob::PlannerTerminationCondition &ptc, CandidateRun &run,
+                                                   const Step &st, const ob::GoalPtr &goal, std::uint_fast32_t seed,
+                                                   std::string &words)
+    {
+        const ob::StateSpacePtr space = si_->getStateSpace();
+        space->setStateSamplerAllocator(placeSampler(run, st, seed));
+        auto sub = std::make_shared<ob::ProblemDefinition>(si_);
+        sub->addStartState(run.current.get());
+        sub->setGoal(goal);
+        ob::PlannerPtr inner = makeInner();
+        prepareForOmpl152(*inner, sub);
+        inner->setProblemDefinition(sub);
+        inner->setup();
+        properties_["inner planner steps INTEGER"] = std::to_string(++run.innerSteps);
+        const ob::PlannerStatus status = inner->solve(ptc);
+        const std::string &crossed = env_->scene().places[st.place].name;
+        const std::string where = st.border >= 0 ? "border " + env_->freeSpace().borders()[st.border].name
+                                                 : "the goal region in " + run.target.place;
+        if (status != ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            words = "crossing " + crossed + " to " + where + ": " + innerFailure(inner_, status, ptc);
+            return status;
+        }
+        auto stepPath = std::static_pointer_cast<og::PathGeometric>(sub->getSolutionPath());
+        for (std::size_t k = 1; k < stepPath->getStateCount(); ++k)
+            run.path->append(stepPath->getState(k));
+        space->copyState(run.current.get(), stepPath->getStates().back());
+        words = "crossed " + crossed + " to " + where + " with " + inner_ + " (" +
+                std::to_string(stepPath->getStateCount()) + " states)";
+        return status;
     }
 
     void MultiLevelPlanner::getPlannerData(ob::PlannerData &data) const

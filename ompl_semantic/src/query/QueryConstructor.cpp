@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -280,109 +281,50 @@ namespace ompl_semantic
         return si;
     }
 
-    PathPlanningQueryPtr QueryConstructor::construct(const ActionSpec &action, const ompl::base::SpaceInformationPtr &si,
-                                                     std::uint_fast32_t seed) const
+    namespace
     {
-        const Scene &scene = env_.scene();
-        const RigidBody *body = scene.body(action.object);
-        if (!body)
-            throw InputError(action.where, "action '" + action.id + "': no body named '" + action.object + "'");
-        if (!body->movable)
-            throw InputError(action.where, "action '" + action.id + "': body '" + action.object + "' is fixed, not movable");
-        if (!scene.body(action.reference) && !scene.place(action.reference))
-            throw InputError(action.where, "action '" + action.id + "': no body or place named '" + action.reference + "'");
-
-        auto q = std::make_shared<PathPlanningQuery>(si);
-        q->action = action;
-        q->object = action.object;
-        q->start = body->pose;
-
-        const auto places = kb_.query("goal_place(" + action.id + ", ?p)");
-        if (places.empty())
+        std::optional<Eigen::Vector3d> bodyVector(const RigidBody &body, const std::string &element)
         {
-            std::string tried;
-            for (const auto &p : scene.places)
-                if (p.kind == Place::Kind::Hole && p.body == action.reference)
-                {
-                    const Clearance *c = env_.clearance(action.object, p.name);
-                    tried += (tried.empty() ? "" : ", ") + p.name + " (" + p.shape +
-                             (c ? ", clearance " + std::to_string(c->section * 1e3) + " mm" : std::string()) + ")";
-                }
-            throw InputError(action.where, "action '" + action.id + "': " + action.identity + " " + action.object + " (" +
-                                               body->shape + ") into " + action.reference + ": no goal place fits" +
-                                               (tried.empty() ? std::string(" (the reference has no holes)")
-                                                              : " (tried " + tried + ")"));
-        }
-        if (places.size() > 1 && action.severalGoals == "refuse")
-        {
-            std::string list;
-            for (const auto &a : places)
-                list += (list.empty() ? "" : ", ") + a[0].second.str();
-            throw InputError(action.where, "action '" + action.id + "': the rules give several goal places (" + list +
-                                               "); add a spatial constraint that selects one (several_goals: refuse)");
-        }
-
-        // Rank order: goal_rank's cost, smallest first; ties and places the rules did not rank by name (unranked last).
-        struct Ranked
-        {
-            std::string place;
-            double cost;
-        };
-        std::vector<Ranked> ranked;
-        for (const auto &a : places)
-        {
-            const std::string name = a[0].second.str();
-            double cost = std::numeric_limits<double>::quiet_NaN();
-            try
-            {
-                for (const auto &r : kb_.query("goal_rank(" + action.id + ", " + name + ", ?c)"))
-                    if (std::isnan(cost) || r[0].second.number() < cost)
-                        cost = r[0].second.number();
-            }
-            catch (const std::exception &)
-            {
-                // a knowledge base without goal_rank: every place unranked
-            }
-            ranked.push_back({name, cost});
-        }
-        std::sort(ranked.begin(), ranked.end(), [](const Ranked &x, const Ranked &y) {
-            if (std::isnan(x.cost) != std::isnan(y.cost))
-                return !std::isnan(x.cost);
-            if (!std::isnan(x.cost) && x.cost != y.cost)
-                return x.cost < y.cost;
-            return x.place < y.place;
-        });
-
-        auto bodyVector = [&](const std::string &element) -> std::optional<Eigen::Vector3d> {
             if (element == "pointing_direction")
-                return body->elements.pointingDirection;
+                return body.elements.pointingDirection;
             if (element == "symmetric_vector")
-                return body->elements.symmetricVector;
+                return body.elements.symmetricVector;
             if (element == "central_axis")
-                return body->elements.centralAxis;
+                return body.elements.centralAxis;
             if (element == "opening_direction")
-                return body->elements.openingDirection;
+                return body.elements.openingDirection;
             return std::nullopt;
-        };
-        auto constraintOf = [&](const std::string &relation, const dl::Value &element, const dl::Value &target) {
+        }
+
+        /** One of the rules' constraints (goal_constraint, passage_constraint) on the body's \a element. */
+        GeometricConstraint constraintOf(const RigidBody &body, const std::string &relation, const dl::Value &element,
+                                         const dl::Value &target)
+        {
             GeometricConstraint c;
             c.relation = relation;
             c.element = element.str();
-            const auto bv = bodyVector(c.element);
+            const auto bv = bodyVector(body, c.element);
             if (!bv)
-                throw InputError(body->where, "body '" + body->name + "': the rules constrain its " + c.element +
-                                                  ", which the scene does not define (add it under 'elements')");
+                throw InputError(body.where, "body '" + body.name + "': the rules constrain its " + c.element +
+                                                 ", which the scene does not define (add it under 'elements')");
             c.bodyVector = bv->normalized();
             c.targetVector = toEigen(target).normalized();
             c.worldVector = c.relation == "against" ? Eigen::Vector3d(-c.targetVector) : c.targetVector;
             return c;
-        };
-        const Eigen::Vector3d p = body->elements.pointingDirection.value_or(-Eigen::Vector3d::UnitZ()).normalized();
+        }
 
-        // The orientation of entering a hole along its axis (into), as the constraints say.
-        const int order = body->section ? body->section->symmetryOrder() : 1;
-        auto orientationOf = [&](std::vector<GeometricConstraint> &constraints, const Eigen::Vector3d &into,
-                                 const Clearance *fit) {
+        Eigen::Vector3d pointingOf(const RigidBody &body)
+        {
+            return body.elements.pointingDirection.value_or(-Eigen::Vector3d::UnitZ()).normalized();
+        }
+
+        /** The orientation of entering a hole along its axis (\a into), as the constraints say; without an Against
+            constraint one is added, for the body still has to enter along the axis. \a fit, the section fit in the
+            hole, turns the symmetric vector's target by the roll of the best fit. */
+        samplers::GoalOrientationSpec entryOrientation(const RigidBody &body, std::vector<GeometricConstraint> &constraints,
+                                                       const Eigen::Vector3d &into, const Clearance *fit)
+        {
+            const int order = body.section ? body.section->symmetryOrder() : 1;
             int primaryIndex = -1, secondaryIndex = -1;
             for (std::size_t i = 0; i < constraints.size(); ++i)
             {
@@ -394,8 +336,7 @@ namespace ompl_semantic
             }
             if (primaryIndex < 0)
             {
-                // Without an Against constraint the body still has to enter along the hole's axis.
-                constraints.push_back({"against", "pointing_direction", p, -into, into});
+                constraints.push_back({"against", "pointing_direction", pointingOf(body), -into, into});
                 primaryIndex = static_cast<int>(constraints.size()) - 1;
             }
             const GeometricConstraint &primary = constraints[primaryIndex];
@@ -410,59 +351,211 @@ namespace ompl_semantic
                 o.secondary = samplers::AxisConstraint{constraints[secondaryIndex].bodyVector, target};
             }
             return o;
-        };
+        }
 
-        // Everything about one goal place: its constraints (its own and the action's shared ones), the region on
-        // its axis, the clearance, the proof.
-        auto candidateFor = [&](const Ranked &rk) {
-            GoalCandidate c;
-            c.place = rk.place;
-            c.rankCost = rk.cost;
-            const Place *goal = scene.place(c.place);
-            if (!goal || goal->kind != Place::Kind::Hole)
-                throw InputError(action.where, "action '" + action.id + "': goal place '" + c.place +
-                                                   "' is not the inside of a hole; only insertions are supported");
-            for (std::size_t i = 0; i < scene.places.size(); ++i)
-                if (scene.places[i].name == c.place)
-                    c.placeIndex = static_cast<int>(i);
-            try
-            {
-                c.proof = kb_.why("goal_place(" + action.id + ", " + c.place + ")");
-            }
-            catch (const std::exception &)
-            {
-            }
-            for (const char *rel : {"against", "same_direction"})
-                for (const auto &a : kb_.query("goal_constraint(" + action.id + ", " + c.place + ", " + rel + ", ?e, ?v)"))
-                    c.constraints.push_back(constraintOf(rel, a[0].second, a[1].second));
-
-            // Goal region: on the hole's axis, aligned as the constraints say.
-            const Clearance *clear = env_.clearance(action.object, c.place);
-            c.clearance = clear ? clear->section : 0.0;
-            InsertionRegion &r = c.region;
-            r.openingCenter = goal->openingCenter();
-            r.into = -goal->openingDirection();
-            r.leadBody = p * body->extentAlong(p);
-            const double holeDepth = goal->zMax - goal->zMin;
-            const double bodyLength = std::max(body->length, 1e-3);
+        /** Goal region: on the hole's axis, aligned as the candidate's constraints say. */
+        InsertionRegion goalRegion(const RigidBody &body, const Place &hole, GoalCandidate &c, const Clearance *fit)
+        {
+            InsertionRegion r;
+            const Eigen::Vector3d p = pointingOf(body);
+            r.openingCenter = hole.openingCenter();
+            r.into = -hole.openingDirection();
+            r.leadBody = p * body.extentAlong(p);
+            const double holeDepth = hole.zMax - hole.zMin;
+            const double bodyLength = std::max(body.length, 1e-3);
             r.maxDepth = std::min(holeDepth, bodyLength) * 0.9;
             r.minDepth = std::min(holeDepth, bodyLength) * 0.5;
             r.tolerance = std::max(c.clearance, 1e-4);
-            r.angleTolerance = std::max(c.clearance / std::max(body->mesh.radius(), 1e-3), 1e-3);
-            r.orientation = orientationOf(c.constraints, r.into, clear);
-            return c;
-        };
-        std::vector<GoalCandidate> candidates;
-        for (const auto &rk : ranked)
-            candidates.push_back(candidateFor(rk));
+            r.angleTolerance = std::max(c.clearance / std::max(body.mesh.radius(), 1e-3), 1e-3);
+            r.orientation = entryOrientation(body, c.constraints, r.into, fit);
+            return r;
+        }
+
+        /** The start state; \throws InputError when it is in collision or outside the workspace. */
+        void addStart(PathPlanningQuery &q, const ompl::base::SpaceInformationPtr &si, const RigidBody &body)
+        {
+            const ompl::base::StateSpacePtr &space = si->getStateSpace();
+            ompl::base::State *start = space->allocState();
+            poseToState(q.start, start);
+            if (!si->isValid(start))
+            {
+                space->freeState(start);
+                throw InputError(body.where, "body '" + body.name + "': the start pose is in collision or outside the workspace");
+            }
+            q.addStartState(start);
+            space->freeState(start);
+        }
+
+        /** Keeps, in rank order, the candidates whose region holds a collision-free goal configuration (each with its
+            own InsertionGoal); the others are dropped with the reason. With several, a place without one is left out,
+            not the whole query. \throws InputError when none is left. */
+        void keepCandidatesWithAGoalPose(PathPlanningQuery &q, const ompl::base::SpaceInformationPtr &si,
+                                         const ActionSpec &action, std::vector<GoalCandidate> candidates,
+                                         std::uint_fast32_t seed)
+        {
+            const ompl::base::StateSpacePtr &space = si->getStateSpace();
+            ompl::base::State *probe = space->allocState();
+            std::string firstFailure;
+            for (std::size_t i = 0; i < candidates.size(); ++i)
+            {
+                GoalCandidate &c = candidates[i];
+                c.goal = std::make_shared<InsertionGoal>(si, c.region, static_cast<std::uint_fast32_t>(seed + i));
+                if (c.goal->sampleValid(probe, 2000))
+                {
+                    q.candidates.push_back(std::move(c));
+                    continue;
+                }
+                const std::string why = "no collision-free goal configuration of " + action.object + " in " + c.place +
+                                        " (2000 aligned samples tried)";
+                if (firstFailure.empty())
+                    firstFailure = why;
+                q.droppedCandidates.push_back(c.place + ": " + why);
+            }
+            space->freeState(probe);
+            if (q.candidates.empty())
+            {
+                std::string more;
+                for (std::size_t i = 1; i < q.droppedCandidates.size(); ++i)
+                    more += "; " + q.droppedCandidates[i];
+                throw InputError(action.where, "action '" + action.id + "': " + firstFailure + more);
+            }
+        }
+
+        /** The single-place fields are the first candidate's; the goal is its region, or the union of all. */
+        void setGoal(PathPlanningQuery &q, const ompl::base::SpaceInformationPtr &si, std::uint_fast32_t seed)
+        {
+            const GoalCandidate &first = q.candidates.front();
+            q.goalPlace = first.place;
+            q.goalPlaceIndex = first.placeIndex;
+            q.constraints = first.constraints;
+            q.region = first.region;
+            q.clearance = first.clearance;
+            q.goalPlaceProof = first.proof;
+            q.topologicalPath = first.topologicalPath;
+            if (q.candidates.size() == 1)
+                q.setGoal(first.goal);
+            else
+            {
+                std::vector<std::shared_ptr<InsertionGoal>> members;
+                for (const auto &c : q.candidates)
+                    members.push_back(c.goal);
+                q.setGoal(std::make_shared<UnionGoal>(si, std::move(members), static_cast<std::uint_fast32_t>(seed ^ 0x5bd1e995u)));
+            }
+        }
+    }  // namespace
+
+    const RigidBody &QueryConstructor::movableObject(const ActionSpec &action) const
+    {
+        const Scene &scene = env_.scene();
+        const RigidBody *body = scene.body(action.object);
+        if (!body)
+            throw InputError(action.where, "action '" + action.id + "': no body named '" + action.object + "'");
+        if (!body->movable)
+            throw InputError(action.where, "action '" + action.id + "': body '" + action.object + "' is fixed, not movable");
+        if (!scene.body(action.reference) && !scene.place(action.reference))
+            throw InputError(action.where, "action '" + action.id + "': no body or place named '" + action.reference + "'");
+        return *body;
+    }
+
+    std::vector<std::string> QueryConstructor::goalPlaces(const ActionSpec &action, const RigidBody &body) const
+    {
+        const auto places = kb_.query("goal_place(" + action.id + ", ?p)");
+        if (places.empty())
+        {
+            std::string tried;
+            for (const auto &p : env_.scene().places)
+                if (p.kind == Place::Kind::Hole && p.body == action.reference)
+                {
+                    const Clearance *c = env_.clearance(action.object, p.name);
+                    tried += (tried.empty() ? "" : ", ") + p.name + " (" + p.shape +
+                             (c ? ", clearance " + std::to_string(c->section * 1e3) + " mm" : std::string()) + ")";
+                }
+            throw InputError(action.where, "action '" + action.id + "': " + action.identity + " " + action.object + " (" +
+                                               body.shape + ") into " + action.reference + ": no goal place fits" +
+                                               (tried.empty() ? std::string(" (the reference has no holes)")
+                                                              : " (tried " + tried + ")"));
+        }
+        std::vector<std::string> names;
+        for (const auto &a : places)
+            names.push_back(a[0].second.str());
+        if (names.size() > 1 && action.severalGoals == "refuse")
+        {
+            std::string list;
+            for (const auto &name : names)
+                list += (list.empty() ? "" : ", ") + name;
+            throw InputError(action.where, "action '" + action.id + "': the rules give several goal places (" + list +
+                                               "); add a spatial constraint that selects one (several_goals: refuse)");
+        }
+        return names;
+    }
+
+    std::vector<GoalCandidate> QueryConstructor::rankedCandidates(const ActionSpec &action, const RigidBody &body) const
+    {
+        std::vector<GoalCandidate> ranked;
+        for (const std::string &name : goalPlaces(action, body))
+        {
+            GoalCandidate c;
+            c.place = name;
+            c.rankCost = std::numeric_limits<double>::quiet_NaN();
+            try
+            {
+                for (const auto &r : kb_.query("goal_rank(" + action.id + ", " + name + ", ?c)"))
+                    if (std::isnan(c.rankCost) || r[0].second.number() < c.rankCost)
+                        c.rankCost = r[0].second.number();
+            }
+            catch (const std::exception &)
+            {
+                // a knowledge base without goal_rank: every place unranked
+            }
+            ranked.push_back(std::move(c));
+        }
+        // Rank order: goal_rank's cost, smallest first; ties and places the rules did not rank by name (unranked last).
+        std::sort(ranked.begin(), ranked.end(), [](const GoalCandidate &x, const GoalCandidate &y) {
+            if (std::isnan(x.rankCost) != std::isnan(y.rankCost))
+                return !std::isnan(x.rankCost);
+            if (!std::isnan(x.rankCost) && x.rankCost != y.rankCost)
+                return x.rankCost < y.rankCost;
+            return x.place < y.place;
+        });
+        return ranked;
+    }
+
+    void QueryConstructor::completeCandidate(const ActionSpec &action, const RigidBody &body, GoalCandidate &c) const
+    {
+        const Scene &scene = env_.scene();
+        const Place *goal = scene.place(c.place);
+        if (!goal || goal->kind != Place::Kind::Hole)
+            throw InputError(action.where, "action '" + action.id + "': goal place '" + c.place +
+                                               "' is not the inside of a hole; only insertions are supported");
+        for (std::size_t i = 0; i < scene.places.size(); ++i)
+            if (scene.places[i].name == c.place)
+                c.placeIndex = static_cast<int>(i);
+        try
+        {
+            c.proof = kb_.why("goal_place(" + action.id + ", " + c.place + ")");
+        }
+        catch (const std::exception &)
+        {
+        }
+        for (const char *rel : {"against", "same_direction"})
+            for (const auto &a : kb_.query("goal_constraint(" + action.id + ", " + c.place + ", " + rel + ", ?e, ?v)"))
+                c.constraints.push_back(constraintOf(body, rel, a[0].second, a[1].second));
+        const Clearance *clear = env_.clearance(action.object, c.place);
+        c.clearance = clear ? clear->section : 0.0;
+        c.region = goalRegion(body, *goal, c, clear);
+    }
+
+    std::vector<PassageSpec> QueryConstructor::passages(const ActionSpec &action, const RigidBody &body,
+                                                        const std::vector<GoalCandidate> &candidates) const
+    {
+        const Scene &scene = env_.scene();
         auto isCandidate = [&](int placeIndex) {
             for (const auto &c : candidates)
                 if (c.placeIndex == placeIndex)
                     return true;
             return false;
         };
-
-        // Through holes on the way: where the rules say the object must pass aligned (passage_constraint).
+        std::vector<PassageSpec> out;
         for (std::size_t i = 0; i < scene.places.size(); ++i)
         {
             const Place &pl = scene.places[i];
@@ -475,7 +568,7 @@ namespace ompl_semantic
             ps.place = pl.name;
             ps.placeIndex = static_cast<int>(i);
             for (const auto &a : rows)
-                ps.constraints.push_back(constraintOf(a[0].second.str(), a[1].second, a[2].second));
+                ps.constraints.push_back(constraintOf(body, a[0].second.str(), a[1].second, a[2].second));
             const Clearance *fit = env_.clearance(action.object, pl.name);
             ps.clearance = fit ? fit->section : 0.0;
             ps.axis = pl.openingDirection();
@@ -483,82 +576,56 @@ namespace ompl_semantic
             ps.bottomCenter = pl.floorCenter();
             ps.length = pl.zMax - pl.zMin;
             // The roll of the best fit only where the rules fix the roll (same shape); otherwise it stays free.
-            ps.orientation = orientationOf(ps.constraints, -ps.axis, fit);
-            q->passages.push_back(std::move(ps));
+            ps.orientation = entryOrientation(body, ps.constraints, -ps.axis, fit);
+            out.push_back(std::move(ps));
         }
+        return out;
+    }
 
+    void QueryConstructor::placeSemantics(PathPlanningQuery &q) const
+    {
         try
         {
             for (const auto &a : kb_.query("complexity(?p, ?c)"))
-                q->placeComplexity[a[0].second.str()] = a[1].second.str();
+                q.placeComplexity[a[0].second.str()] = a[1].second.str();
             for (const auto &a : kb_.query("has_congestion(?p, ?c)"))
-                q->placeCongestion[a[0].second.str()] = a[1].second.str();
+                q.placeCongestion[a[0].second.str()] = a[1].second.str();
         }
         catch (const std::exception &)
         {
             // a knowledge base without these relations: every place costs the same
         }
+    }
 
-        // Start, goal, topological path.
-        const ompl::base::StateSpacePtr &space = si->getStateSpace();
-        ompl::base::State *start = space->allocState();
-        poseToState(q->start, start);
-        if (!si->isValid(start))
-        {
-            space->freeState(start);
-            throw InputError(body->where, "body '" + body->name + "': the start pose is in collision or outside the workspace");
-        }
-        q->addStartState(start);
-        space->freeState(start);
-        // Each goal place's region must hold a collision-free configuration; with several, a place without one is
-        // left out (and said so), not the whole query.
-        ompl::base::State *probe = space->allocState();
-        std::string firstFailure;
-        for (std::size_t i = 0; i < candidates.size(); ++i)
-        {
-            GoalCandidate &c = candidates[i];
-            c.goal = std::make_shared<InsertionGoal>(si, c.region, static_cast<std::uint_fast32_t>(seed + i));
-            if (c.goal->sampleValid(probe, 2000))
-            {
-                q->candidates.push_back(std::move(c));
-                continue;
-            }
-            const std::string why = "no collision-free goal configuration of " + action.object + " in " + c.place +
-                                    " (2000 aligned samples tried)";
-            if (firstFailure.empty())
-                firstFailure = why;
-            q->droppedCandidates.push_back(c.place + ": " + why);
-        }
-        space->freeState(probe);
-        if (q->candidates.empty())
-        {
-            std::string more;
-            for (std::size_t i = 1; i < q->droppedCandidates.size(); ++i)
-                more += "; " + q->droppedCandidates[i];
-            throw InputError(action.where, "action '" + action.id + "': " + firstFailure + more);
-        }
-        q->startPlaceIndex = env_.freeSpace().placeAt(q->start.translation());
-        for (auto &c : q->candidates)
-            c.topologicalPath = env_.freeSpace().topologicalPath(q->start.translation(), q->startPlaceIndex,
-                                                                 c.region.openingCenter + c.region.into * c.region.maxDepth,
-                                                                 c.placeIndex, [](int) { return 1.0; });
-        const GoalCandidate &first = q->candidates.front();
-        q->goalPlace = first.place;
-        q->goalPlaceIndex = first.placeIndex;
-        q->constraints = first.constraints;
-        q->region = first.region;
-        q->clearance = first.clearance;
-        q->goalPlaceProof = first.proof;
-        q->topologicalPath = first.topologicalPath;
-        if (q->candidates.size() == 1)
-            q->setGoal(first.goal);
-        else
-        {
-            std::vector<std::shared_ptr<InsertionGoal>> members;
-            for (const auto &c : q->candidates)
-                members.push_back(c.goal);
-            q->setGoal(std::make_shared<UnionGoal>(si, std::move(members), static_cast<std::uint_fast32_t>(seed ^ 0x5bd1e995u)));
-        }
+    void QueryConstructor::topologicalPaths(PathPlanningQuery &q) const
+    {
+        const FreeSpace &fs = env_.freeSpace();
+        q.startPlaceIndex = fs.placeAt(q.start.translation());
+        for (auto &c : q.candidates)
+            c.topologicalPath = fs.topologicalPath(q.start.translation(), q.startPlaceIndex,
+                                                   c.region.openingCenter + c.region.into * c.region.maxDepth,
+                                                   c.placeIndex, [](int) { return 1.0; });
+    }
+
+    PathPlanningQueryPtr QueryConstructor::construct(const ActionSpec &action, const ompl::base::SpaceInformationPtr &si,
+                                                     std::uint_fast32_t seed) const
+    {
+        const RigidBody &body = movableObject(action);
+        auto q = std::make_shared<PathPlanningQuery>(si);
+        q->action = action;
+        q->object = action.object;
+        q->start = body.pose;
+        // Everything about each goal place, in rank order: its constraints (its own and the action's shared ones),
+        // the region on its axis, the clearance, the proof.
+        std::vector<GoalCandidate> candidates = rankedCandidates(action, body);
+        for (GoalCandidate &c : candidates)
+            completeCandidate(action, body, c);
+        q->passages = passages(action, body, candidates);
+        placeSemantics(*q);
+        addStart(*q, si, body);
+        keepCandidatesWithAGoalPose(*q, si, action, std::move(candidates), seed);
+        topologicalPaths(*q);
+        setGoal(*q, si, seed);
         return q;
     }
 }  // namespace ompl_semantic

@@ -115,11 +115,45 @@ namespace ompl_semantic
         /** The query's goal places in rank order, each with its share of the time, until one attempt solves. */
         ompl::base::PlannerStatus tryCandidates(const ompl::base::PlannerTerminationCondition &ptc,
                                                 const PathPlanningQuery &q, const Attempt &attempt);
+        /** Seconds for the \a k-th of \a n candidates, \a elapsed s after the first began: candidate_time, else an
+            equal share of what remains of setTimeLimit(), else 1 s; 0 for the last, which has whatever remains. */
+        double candidateShare(std::size_t k, std::size_t n, double elapsed) const;
         /** Tries the query's goal places in rank order, each with its share of the time (solveTo). */
         ompl::base::PlannerStatus solveSteps(const ompl::base::PlannerTerminationCondition &ptc);
-        /** The coarse plan to \a target and one inner query per step; \a targetGoal is the goal of the last step. */
+        /** The coarse plan to \a target and one step along it after the other; \a targetGoal is the goal of the last. */
         ompl::base::PlannerStatus solveTo(const ompl::base::PlannerTerminationCondition &ptc, const PathPlanningQuery &q,
                                           const GoalCandidate &target, const ompl::base::GoalPtr &targetGoal);
+        /** The coarse plan: the minimum-cost path of the topological graph from the start to \a target (costs from
+            placeCost), as steps, the last one into the goal region; empty, and said so, when the graph does not
+            connect them. */
+        std::vector<Step> coarsePlan(const PathPlanningQuery &q, const GoalCandidate &target);
+        struct CandidateRun;
+        /** Step \a i of the coarse plan: its goal (crossingGoal, borderKey, or the goal region), then GTO's straight
+            motions to it (keyStep, the straight insertion), else the inner planner (innerStep). Records the step's
+            time and what it did; the status of a failed step (TIMEOUT once the condition has fired). */
+        ompl::base::PlannerStatus step(const ompl::base::PlannerTerminationCondition &ptc, CandidateRun &run,
+                                       std::size_t i, const Step &st);
+        enum class StepGoal
+        {
+            Reached,  ///< the step is made already (a straight crossing)
+            Found,    ///< the step's goal is \a key
+            Failed    ///< none: \a words say why
+        };
+        /** Crossing the through hole entered aligned at the last border: the configuration past its far opening, and
+            the straight motion along its axis there when that is free. */
+        StepGoal crossingGoal(CandidateRun &run, const Step &st, ompl::base::State *key, std::string &words);
+        /** The key configuration at the step's border: aligned at the opening of the goal hole or of a through hole the
+            rules constrain (GTO), else of random orientation; records its tries. */
+        StepGoal borderKey(const ompl::base::PlannerTerminationCondition &ptc, CandidateRun &run, std::size_t i,
+                           const Step &st, ompl::base::State *key, std::string &words);
+        /** The inner planner from the run's current state to \a goal, sampling in the place crossed (placeSampler);
+            \a words say what it did or why it failed. */
+        ompl::base::PlannerStatus innerStep(const ompl::base::PlannerTerminationCondition &ptc, CandidateRun &run,
+                                            const Step &st, const ompl::base::GoalPtr &goal, std::uint_fast32_t seed,
+                                            std::string &words);
+        /** The region sampler of the place crossed (with the funnel's orientations for GO and GTO), counting samples. */
+        ompl::base::StateSamplerAllocator placeSampler(const CandidateRun &run, const Step &st,
+                                                       std::uint_fast32_t seed) const;
         ompl::base::PlannerPtr makeInner() const;
         /** A collision-free configuration aligned with \a entry's orientation, its leading point just outside the
             opening (a margin from the clearance); tries while the condition allows (key_attempts, 0 = no bound).
@@ -133,26 +167,17 @@ namespace ompl_semantic
                        std::uint64_t &tries);
         /** The face adjacency of \a place's free cells, built on its first use and kept. */
         const corridor::PlaceCellGraph &cellGraph(int place);
-        enum class Turn
-        {
-            None,         ///< nowhere near: the body turns on the way
-            OnTheSpot,    ///< \a turned is the current position in the new orientation
-            AtAFreeCell,  ///< \a moved is a free cell's centre in the current orientation, \a turned the same there turned
-            Stopped       ///< the termination condition fired
-        };
-        /** Where the body can turn to \a orientation before translating: on the spot, else at one of the 64 free cells
-            of \a place nearest it, reached by a translation; every motion is checked. */
-        Turn turnTowards(const ompl::base::PlannerTerminationCondition &ptc, int place, const ompl::base::State *current,
-                         const Eigen::Quaterniond &orientation, ompl::base::State *moved, ompl::base::State *turned);
         /** GTO's motions to the key configuration \a key from \a current, both in \a place, in this order: turned on
             the spot (or at the nearest free cell where it can turn) then straight; straight; with the funnel, the
-            body turned to the key's orientation along the centres of the place's free cells (corridor::findCorridor).
+            body turned to the key's orientation along the centres of the place's free cells (KeyMotions::corridor).
             Every motion is checked by the space's validator. Appends the states to \a path, moves \a current to
             \a key and says how in \a report; false, with nothing appended, when none works (the inner planner then
             takes the step). */
         bool keyStep(const ompl::base::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
                      ompl::base::State *current, const ompl::base::State *key, ompl::geometric::PathGeometric &path,
                      std::string &report);
+        /** Adds \a value to the INTEGER property \a name (0 when absent). */
+        void addToProperty(const std::string &name, std::size_t value);
         /** The funnel (orientation schedule and approach-axis bias) towards the query's goal region. */
         samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q) const;
         samplers::FunnelSpec funnelSpec(const PathPlanningQuery &q, const GoalCandidate &goal) const;

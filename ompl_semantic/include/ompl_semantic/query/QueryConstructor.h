@@ -54,6 +54,26 @@ namespace ompl_semantic
                                        std::uint_fast32_t seed) const;
 
     private:
+        /** The action's object; \throws InputError unless it is a movable body and the reference a body or place. */
+        const RigidBody &movableObject(const ActionSpec &action) const;
+        /** The rules' goal places; \throws InputError for none (saying which holes were tried) and for several when
+            the action says several_goals: refuse. */
+        std::vector<std::string> goalPlaces(const ActionSpec &action, const RigidBody &body) const;
+        /** The goal places as candidates in rank order (goal_rank's cost, smallest first; ties and unranked places
+            by name, unranked last), with their place and rank cost only. */
+        std::vector<GoalCandidate> rankedCandidates(const ActionSpec &action, const RigidBody &body) const;
+        /** The rest of a candidate: its place index, proof, constraints (goal_constraint), clearance and goal region.
+            \throws InputError when the place is no hole or a constrained element is not in the scene. */
+        void completeCandidate(const ActionSpec &action, const RigidBody &body, GoalCandidate &c) const;
+        /** The through holes, other than the goal places, where the rules say the object must pass aligned
+            (passage_constraint). */
+        std::vector<PassageSpec> passages(const ActionSpec &action, const RigidBody &body,
+                                          const std::vector<GoalCandidate> &candidates) const;
+        /** The places' complexity and congestion, which GTS and GTO's graph costs read. */
+        void placeSemantics(PathPlanningQuery &q) const;
+        /** The start's place and each candidate's topological path (unit place costs). */
+        void topologicalPaths(PathPlanningQuery &q) const;
+
         const Environment &env_;
         const datalog::KnowledgeBase &kb_;
     };
