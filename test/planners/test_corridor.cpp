@@ -219,12 +219,13 @@ TEST(Corridor, APegLyingOnAShelfMovesToWhereItCanTurnBeforeTheCorridor)
     EXPECT_TRUE(revalidated(r));
 }
 
-TEST(Corridor, APegLyingFlatInALowSlotMovesOutOfItToTurnBeforeTheKeyConfiguration)
+TEST(Corridor, APegLyingFlatInALowSlotMovesToWhereItCanTurnBeforeTheKeyConfiguration)
 {
-    // Not the shelf: a square peg 80 mm long lies flat on a table, half a centimetre of it under a ceiling 40 mm
-    // above the table (the slot is lower than the peg is long). It cannot stand up where it lies (the table), nor
-    // anywhere under the ceiling: it must move out of the slot to a free cell (one of KeyMotions::turnCells
-    // nearest), stand up there, then go to the key configuration above the hole of a block on the table.
+    // Not the shelf: a square peg 80 mm long lies flat on a table in a low slot (a ceiling 30 mm above the table)
+    // and must be rolled by 45 degrees for a sideways hole whose section is turned so. It cannot roll where it lies
+    // (its edges would dig into the table): it must first move to a free cell a few millimetres up (one of the
+    // KeyMotions::turnCells nearest; measured: the 29th) where it can, then slide out of the slot to the key
+    // configuration in front of the hole.
     ompl_semantic_test::ScratchDir dir;
     dir.write("scene.yaml",
               "name: low_slot\nunits: metres\n"
@@ -234,14 +235,14 @@ TEST(Corridor, APegLyingFlatInALowSlotMovesOutOfItToTurnBeforeTheKeyConfiguratio
               "  - name: table\n    class: Table\n    geometry: {type: box, size: [0.4, 0.3, 0.01]}\n"
               "    pose: {position: [0.0, 0.0, 0.005]}\n"
               "  - name: ceiling\n    class: Shelf\n    geometry: {type: box, size: [0.15, 0.3, 0.01]}\n"
-              "    pose: {position: [-0.125, 0.0, 0.055]}\n"
-              "  - name: block\n    class: ShapeSorter\n    mobility: fixed\n"
-              "    geometry: {type: block, size: [0.08, 0.08, 0.05], holes: [{name: h, section: {shape: rectangle, "
-              "size: [0.0208, 0.0208]}, at: [0.0, 0.0], depth: 0.04}]}\n"
-              "    pose: {position: [0.1, 0.0, 0.035]}\n    semantics: {shape: cuboid}\n"
+              "    pose: {position: [-0.125, 0.0, 0.05]}\n"
+              "  - name: block\n    class: HoleBlock\n    mobility: fixed\n"
+              "    geometry: {type: block, size: [0.06, 0.06, 0.06], holes: [{name: h, section: {shape: rectangle, "
+              "size: [0.0208, 0.0208], rotation: 0.7853981634}, at: [-0.01, 0.0], depth: 0.05}]}\n"
+              "    pose: {position: [0.1, 0.0, 0.04], orientation: [0.7071067811865476, 0.0, -0.7071067811865476, 0.0]}\n"
               "  - name: peg\n    class: ShapedObject\n    mobility: movable\n"
               "    geometry: {type: box, size: [0.02, 0.02, 0.08]}\n"
-              "    pose: {position: [-0.045, 0.0, 0.0205], orientation: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}\n"
+              "    pose: {position: [-0.08, 0.0, 0.0205], orientation: [0.7071067811865476, 0.0, -0.7071067811865476, 0.0]}\n"
               "places:\n  - {name: P2, hole: {body: block, hole: h}}\n");
     const std::string exp = dir.write("exp.yaml", "scene: scene.yaml\n"
                                                   "actions: [{id: insert_peg, identity: insert, object: peg, reference: "
@@ -250,6 +251,6 @@ TEST(Corridor, APegLyingFlatInALowSlotMovesOutOfItToTurnBeforeTheKeyConfiguratio
     ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << joined(r.planner->stepReports());
     EXPECT_THAT(r.planner->stepReports().front(), HasSubstr("moved to a free cell, turned there"))
         << joined(r.planner->stepReports());
-    EXPECT_EQ(property(r, "inner planner steps INTEGER"), "0");
+    EXPECT_EQ(property(r, "inner planner steps INTEGER"), "0") << joined(r.planner->stepReports());
     EXPECT_TRUE(revalidated(r));
 }

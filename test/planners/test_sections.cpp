@@ -69,8 +69,9 @@ TEST_P(RotatedSections, MeasuredClearanceMatchesAndGtoInserts)
         const Clearance *clear = setup->getEnvironment()->clearance("peg", "P2");
         ASSERT_NE(clear, nullptr);
         ASSERT_GT(clear->section, 0.0);
-        // FCL at the pose planning uses sees the gap the sections have (a twice-counted rotation gave ~0).
-        EXPECT_NEAR(clear->measured, clear->section, 0.1 * clear->section + 2e-5);
+        // FCL at the pose planning uses sees the gap the sections have (a twice-counted rotation gave ~0). The
+        // tolerance of the other clearance tests: measured on every case here, the two agree within 1e-17 m.
+        EXPECT_NEAR(clear->measured, clear->section, 0.05 * clear->section + 2e-6);
         ASSERT_TRUE(setup->solve(20.0));
         EXPECT_TRUE(setup->haveExactSolutionPath());
     }
