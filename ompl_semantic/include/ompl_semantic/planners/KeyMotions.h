@@ -23,12 +23,13 @@ namespace ompl_semantic
     class KeyMotions
     {
     public:
-        /** \brief How many of a place's free cells, nearest first, turnAtAFreeCell() tries to turn at when the body cannot
-            turn where it is. A cell costs up to two state checks and two motion checks (one of them a rotation, by
-            conservative advancement), so the bound caps a failed search at 64 of them; and 64 is the block of
-            4 x 4 x 4 cells of the body's own size around it, about two cells in every direction: far enough to leave
-            a low ceiling or a shelf the body lies on (on shelf_underside and on the low slot of test_corridor the
-            first cell that works is among the nearest few), near enough that the translation there stays in sight. */
+        /** \brief How many of a place's free cells, nearest first, turnAtAFreeCell() tries to turn at when the body
+            cannot turn where it is. Each costs up to two state checks and two motion checks (the turn by conservative
+            advancement), so the bound caps the cost of a search that finds none. The octree is finest next to the
+            body (cells of about 3 mm where it lies on a surface), so 64 cells reach 1 to 3 cm from it: enough for a
+            lift off what it lies on (measured, the first cell that works: the 17th on shelf_underside, about the 30th
+            on the low slot of test_corridor), not for leaving a slot first (the 913th for a peg that must stand up
+            under a ceiling); such a step is the corridor's or the inner planner's. */
         static constexpr std::size_t turnCells = 64;
 
         enum class Turn
@@ -48,7 +49,7 @@ namespace ompl_semantic
             or the rotation there is in collision. */
         bool turnOnTheSpot(const ompl::base::State *current, const Eigen::Quaterniond &orientation,
                            ompl::base::State *turned) const;
-        /** \brief Where the body cannot turn on the spot (a peg lying on a shelf, under a low ceiling): the first of
+        /** \brief Where the body cannot turn on the spot (a peg lying on a shelf or a table): the first of
             the turnCells free cells of \a graph's place nearest it (corridor::nearestCells) whose centre it reaches by
             a translation, \a moved, and turns at, \a turned; every state and motion is checked. */
         Turn turnAtAFreeCell(const ompl::base::PlannerTerminationCondition &ptc, const corridor::PlaceCellGraph &graph,
