@@ -387,11 +387,6 @@ namespace ompl_semantic
 
     Cell::State FreeSpace::Impl::cellState(const Eigen::AlignedBox3d &box, const std::vector<Near> &nearby) const
     {
-        if (previous && !meetsChange(box))
-        {
-            reuse(fs, box, depth);
-            return;
-        }
         // The cell meets a body's surface iff FCL finds its box touching one of the body's triangles (the
         // cell's box against the body's bounding box first, as a broad phase would). Only the triangles near
         // the cell are asked, through a model built over those for the cell and its children.
@@ -440,6 +435,11 @@ namespace ompl_semantic
 
     void FreeSpace::Impl::classify(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby)
     {
+        if (previous && !meetsChange(box))
+        {
+            reuse(fs, box, depth);
+            return;
+        }
         const Cell::State state = cellState(box, nearby);
         bool split = depth < fs.maxDepth_ && state == Cell::State::Mixed;
         int place = -1;
