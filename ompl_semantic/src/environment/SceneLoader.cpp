@@ -169,10 +169,7 @@ namespace ompl_semantic
             MapReader r(path, node, "body " + std::to_string(index + 1));
             RigidBody b;
             b.where = r.location();
-            YAML::Node nameNode = r.required("name");
-            b.name = toName(path, nameNode, "body " + std::to_string(index + 1) + ": 'name'");
-            if (!names.insert(b.name).second)
-                throw InputError(locationOf(path, nameNode), "two bodies are named '" + b.name + "'");
+            b.name = readUniqueName(r, names, "bodies");
             const std::string what = "body '" + b.name + "'";
             b.className = r.name("class");
             b.movable = r.oneOf("mobility", {"fixed", "movable"}, "fixed") == "movable";
@@ -208,6 +205,15 @@ namespace ompl_semantic
                 scene.bodies.push_back(readBody(top.file(), bodies[i], i, scene, meshLimits, names));
         }
     }  // namespace
+
+    std::string detail::readUniqueName(MapReader &r, std::set<std::string> &names, const std::string &plural)
+    {
+        YAML::Node nameNode = r.required("name");
+        std::string name = toName(r.file(), nameNode, r.what() + ": 'name'");
+        if (!names.insert(name).second)
+            throw InputError(locationOf(r.file(), nameNode), "two " + plural + " are named '" + name + "'");
+        return name;
+    }
 
     Eigen::Isometry3d detail::readPose(const std::string &file, const YAML::Node &node, const std::string &what)
     {

@@ -115,10 +115,7 @@ namespace ompl_semantic::detail
             MapReader r(file, node, "place " + std::to_string(index + 1));
             Place p;
             p.where = r.location();
-            YAML::Node nameNode = r.required("name");
-            p.name = toName(file, nameNode, "place " + std::to_string(index + 1) + ": 'name'");
-            if (!names.insert(p.name).second)
-                throw InputError(locationOf(file, nameNode), "two places are named '" + p.name + "'");
+            p.name = readUniqueName(r, names, "places");
             if (r.has("hole") == r.has("region"))
                 r.fail(r.node(), "a place needs exactly one of 'hole' (the inside of a body's hole) or 'region'");
             if (r.has("hole"))

@@ -3,6 +3,7 @@
 // what a mesh body's features give the model, its holes and its peg (MeshFeatures.cpp), and the places
 // (ScenePlaces.cpp). Every step reads its block with a MapReader and throws InputError at the bad value.
 
+#include <set>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -28,6 +29,10 @@ namespace ompl_semantic::detail
         regular polygon (a regular one takes the rotation itself). With \a convexOnly (a block's hole), a
         non-convex section is an error. */
     Section2D readHoleSection(MapReader &sec, double &rotation, bool convexOnly);
+
+    /** \brief The `name` of list entry \a r (a body or a place), which must not be in \a names yet; \a plural
+        names the list's entries in the error ("two bodies are named 'x'"). */
+    std::string readUniqueName(MapReader &r, std::set<std::string> &names, const std::string &plural);
 
     /** \brief `pose: {position, orientation}` of a body or a region. */
     Eigen::Isometry3d readPose(const std::string &file, const YAML::Node &node, const std::string &what);
