@@ -12,6 +12,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
+#include "ompl_semantic/setup/QuerySetup.h"
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/planners/OmplQuirks.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"

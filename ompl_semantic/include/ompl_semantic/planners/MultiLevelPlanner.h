@@ -13,7 +13,6 @@
 
 #include "ompl_semantic/environment/Environment.h"
 #include "ompl_semantic/query/PathPlanningQuery.h"
-#include "ompl_semantic/setup/QuerySetup.h"
 #include "ompl_semantic/samplers/FunnelSpec.h"
 
 namespace ompl_semantic
