@@ -224,7 +224,7 @@ TEST(Corridor, APegLyingFlatInALowSlotMovesToWhereItCanTurnBeforeTheKeyConfigura
     // Not the shelf: a square peg 80 mm long lies flat on a table in a low slot (a ceiling 30 mm above the table)
     // and must be rolled by 45 degrees for a sideways hole whose section is turned so. It cannot roll where it lies
     // (its edges would dig into the table): it must first move to a free cell a few millimetres up (one of the
-    // KeyMotions::turnCells nearest; measured: the 29th) where it can, then slide out of the slot to the key
+    // KeyMotions::turnCells nearest; measured: about the 30th) where it can, then slide out of the slot to the key
     // configuration in front of the hole.
     ompl_semantic_test::ScratchDir dir;
     dir.write("scene.yaml",
