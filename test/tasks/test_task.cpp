@@ -1,36 +1,22 @@
 // Whole tasks: the actions in order on a scene each one changes, re-ordering, the checks before planning, the
 // report and the command.
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../planners/CliTestUtil.h"
 #include "TaskTestUtil.h"
 #include "ompl_semantic/environment/Occupancy.h"
 #include "ompl_semantic/tasks/TaskReport.h"
 
 using namespace ompl_semantic;
+using ompl_semantic_test::runCli;
 using ompl_semantic_test::source;
 
 namespace
 {
-    std::string runCli(const std::string &args, int &status)
-    {
-        const std::string cmd = std::string(OMPL_SEMANTIC_CLI) + " " + args + " 2>&1";
-        FILE *p = popen(cmd.c_str(), "r");
-        std::string out;
-        std::array<char, 4096> buf{};
-        while (p && fgets(buf.data(), buf.size(), p))
-            out += buf.data();
-        status = p ? WEXITSTATUS(pclose(p)) : -1;
-        return out;
-    }
-
     std::string writeTask(const std::string &name, const std::string &text)
     {
         const auto dir = std::filesystem::temp_directory_path() / "ompl_semantic_test_task";
@@ -102,7 +88,7 @@ TEST(Task, WithoutReorderingAnOrderThatNeedsOneIsRefusedNamingTheOrderThatWorks)
     text.replace(text.find("../../scenes"), 12, source("scenes"));
     const std::string file = writeTask("no_reorder.yaml", text);
     int status = 0;
-    const std::string out = runCli("task " + file, status);
+    const std::string out = runCli("task " + file, status, "&1");
     EXPECT_EQ(status, 2) << out;
     EXPECT_NE(out.find("no_reorder.yaml:11:7: task: the file's order fails at action 'insert_peg'"), std::string::npos) << out;
     EXPECT_NE(out.find("the order insert_peg, insert_post works"), std::string::npos) << out;

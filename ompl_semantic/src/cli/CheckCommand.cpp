@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
+#include "ompl_semantic/environment/Occupancy.h"
 #include "ompl_semantic/environment/Environment.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 
@@ -201,6 +202,9 @@ namespace ompl_semantic::cli
                           {"mixed", fs.count(Cell::State::Mixed)},
                           {"max_depth", fs.maxDepth()}};
             j["clearances"] = clearancesJson(env);
+            j["occupied_holes"] = nlohmann::json::array();
+            for (const auto &o : holeOccupants(scene))
+                j["occupied_holes"].push_back({{"place", o.place}, {"body", o.body}});
             const auto minC = env.minClearance();
             j["min_clearance"] = minC ? nlohmann::json(*minC) : nlohmann::json(nullptr);
             j["motion_resolution"] = env.motionResolution();
@@ -242,6 +246,9 @@ namespace ompl_semantic::cli
                                 p.section->vertices.size(), p.section->symmetryOrder(), 1e3 * p.section->minWidth(),
                                 1e3 * p.section->circumradius());
             }
+            // Any body in a hole, fixed or movable, occupies it (Occupancy.h): the rules reject such a hole.
+            for (const auto &o : holeOccupants(scene))
+                std::printf("  %s is occupied by %s\n", o.place.c_str(), o.body.c_str());
         }
 
         /** The borders and the topological graph's arcs. */

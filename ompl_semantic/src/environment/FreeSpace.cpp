@@ -57,8 +57,32 @@ namespace ompl_semantic
             }
             Eigen::AlignedBox3d workspace_;
             int maxDepth_;
-            std::map<std::array<long, 4>, const Cell *> index_;
+            struct KeyHash
+            {
+                std::size_t operator()(const std::array<long, 4> &k) const
+                {
+                    std::uint64_t h = static_cast<std::uint64_t>(k[0]);
+                    for (int i = 1; i < 4; ++i)
+                        h = h * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(k[i]);
+                    return static_cast<std::size_t>(h ^ (h >> 29));
+                }
+            };
+            std::unordered_map<std::array<long, 4>, const Cell *, KeyHash> index_;
         };
+
+        /** The octant \a k (bit a set: the upper half along axis a) of an octree node. */
+        Eigen::AlignedBox3d childBox(const Eigen::AlignedBox3d &box, int k)
+        {
+            const Eigen::Vector3d center = box.center();
+            Eigen::Vector3d lo = box.min(), hi = center;
+            for (int a = 0; a < 3; ++a)
+                if (k & (1 << a))
+                {
+                    lo[a] = center[a];
+                    hi[a] = box.max()[a];
+                }
+            return {lo, hi};
+        }
 
         /** A face shared by free cells of two places: a point just across it and its outward axis. */
         struct CellFace
@@ -134,6 +158,23 @@ namespace ompl_semantic
         std::unordered_map<std::uint64_t, int> previousLeaves;
         std::vector<Eigen::AlignedBox3d> changed;
         std::size_t reused = 0;
+        Eigen::AlignedBox3d reclassified;  ///< every node classified anew
+
+        /** True if a node classified anew, grown by a finest cell, meets a region place (grown the same): only then
+            can a face shared by a region place's free cells and another place's have changed. */
+        bool regionFacesMayChange(const Scene &scene, int maxDepth) const
+        {
+            if (reclassified.isEmpty())
+                return false;
+            const double finest = scene.workspace.sizes().maxCoeff() / static_cast<double>(1ULL << maxDepth);
+            Eigen::AlignedBox3d near = reclassified;
+            near.min().array() -= 2.0 * finest;
+            near.max().array() += 2.0 * finest;
+            for (std::size_t i = 1; i < scene.places.size(); ++i)
+                if (scene.places[i].kind != Place::Kind::Hole && near.intersects(scene.places[i].worldBounds()))
+                    return true;
+            return false;
+        }
 
         /** The key of the octree node \a box at \a depth: its depth and integer position at that depth. */
         std::uint64_t nodeKey(const Eigen::AlignedBox3d &box, int depth, const Eigen::AlignedBox3d &workspace) const
@@ -294,7 +335,16 @@ namespace ompl_semantic
             if (cells_[i].state == Cell::State::Free && cells_[i].place >= 0 &&
                 cells_[i].place < static_cast<int>(scene.places.size()))
                 impl_->placeCells[static_cast<std::size_t>(cells_[i].place)].push_back(static_cast<int>(i));
-        deriveBorders();
+        if (impl_->previous && !impl_->regionFacesMayChange(scene, maxDepth_))
+        {
+            // Hole openings follow from the places, which did not move, and no shared face of a region place
+            // changed: the borders and the graph are the previous ones.
+            borders_ = impl_->previous->borders_;
+            edges_ = impl_->previous->edges_;
+            impl_->placeBorders = impl_->previous->impl_->placeBorders;
+        }
+        else
+            deriveBorders();
     }
 
     FreeSpace::FreeSpace(const Scene &scene, const FreeSpace &previous,
@@ -303,6 +353,7 @@ namespace ompl_semantic
     {
         impl_->previous = &previous;
         impl_->changed = std::move(changed);
+        cells_.reserve(previous.cells_.size() + previous.cells_.size() / 8);
         for (std::size_t i = 0; i < previous.cells_.size(); ++i)
             impl_->previousLeaves[impl_->nodeKey(previous.cells_[i].box, previous.cells_[i].depth, scene.workspace)] =
                 static_cast<int>(i);
@@ -340,18 +391,8 @@ namespace ompl_semantic
             ++reused;
             return;
         }
-        const Eigen::Vector3d center = box.center();
         for (int k = 0; k < 8; ++k)
-        {
-            Eigen::Vector3d lo = box.min(), hi = center;
-            for (int a = 0; a < 3; ++a)
-                if (k & (1 << a))
-                {
-                    lo[a] = center[a];
-                    hi[a] = box.max()[a];
-                }
-            reuse(fs, Eigen::AlignedBox3d(lo, hi), depth + 1);
-        }
+            reuse(fs, childBox(box, k), depth + 1);
     }
 
     int FreeSpace::placeAt(const Eigen::Vector3d &p) const
@@ -440,6 +481,8 @@ namespace ompl_semantic
             reuse(fs, box, depth);
             return;
         }
+        if (previous)
+            reclassified.extend(box);
         const Cell::State state = cellState(box, nearby);
         bool split = depth < fs.maxDepth_ && state == Cell::State::Mixed;
         int place = -1;
@@ -473,17 +516,9 @@ namespace ompl_semantic
                 n.narrow = n.owned.get();
                 n.narrowTriangles = n.triangles.size();
             }
-        const Eigen::Vector3d center = box.center();
         for (int k = 0; k < 8; ++k)
         {
-            Eigen::Vector3d lo = box.min(), hi = center;
-            for (int a = 0; a < 3; ++a)
-                if (k & (1 << a))
-                {
-                    lo[a] = center[a];
-                    hi[a] = box.max()[a];
-                }
-            const Eigen::AlignedBox3d child(lo, hi);
+            const Eigen::AlignedBox3d child = childBox(box, k);
             classify(fs, child, depth + 1, near(nearby, child));
         }
     }

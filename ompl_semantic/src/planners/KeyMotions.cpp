@@ -67,6 +67,16 @@ namespace ompl_semantic
         return false;
     }
 
+    bool KeyMotions::withdrawalKey(const ompl::base::State *current, const InsertionRegion &region, double margin,
+                                   ompl::base::State *key) const
+    {
+        Eigen::Isometry3d pose = stateToPose(current);
+        const double along = (pose * region.leadBody - region.openingCenter).dot(region.into);
+        pose.translation() += region.into * (-margin - along);
+        poseToState(pose, key);
+        return si_->isValid(key);
+    }
+
     bool KeyMotions::straightInsertion(const ob::PlannerTerminationCondition &ptc, const ob::State *current,
                                        const InsertionRegion &region, const ob::Goal &goal, ob::State *end) const
     {

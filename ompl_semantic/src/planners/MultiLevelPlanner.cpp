@@ -116,27 +116,6 @@ namespace ompl_semantic
         int keysFound = 0, innerSteps = 0;
     };
 
-    StrategyOptions strategyOptions(const std::string &strategy)
-    {
-        if (strategy == "G")
-            return {};
-        if (strategy == "GT")
-            return {true, false, false, false};
-        if (strategy == "GTS")
-            return {true, true, false, false};
-        if (strategy == "GO")
-            return {false, false, true, false};
-        if (strategy == "GTO")
-            return {true, true, true, true};
-        throw std::invalid_argument("unknown strategy '" + strategy + "' (known: G, GT, GTS, GO, GTO)");
-    }
-
-    ob::PlannerPtr allocateStrategy(const std::string &strategy, const ob::SpaceInformationPtr &si,
-                                    std::shared_ptr<const Environment> env)
-    {
-        return std::make_shared<MultiLevelPlanner>(si, std::move(env), strategy, strategyOptions(strategy));
-    }
-
     MultiLevelPlanner::MultiLevelPlanner(const ob::SpaceInformationPtr &si, std::shared_ptr<const Environment> env,
                                          const std::string &name, StrategyOptions options)
       : ob::Planner(si, name), env_(std::move(env)), options_(options), samples_(std::make_shared<std::uint64_t>(0))
@@ -656,7 +635,8 @@ namespace ompl_semantic
             if (KeyMotions(si_, env_->freeSpace()).straightInsertion(ptc, run.current.get(), run.target.region, *goal, end.get()))
             {
                 run.path->append(end.get());
-                return done("straight insertion into " + run.target.place + " from the key configuration");
+                const char *how = run.q.action.identity == "extract" ? "straight withdrawal into " : "straight insertion into ";
+                return done(how + run.target.place + " from the key configuration");
             }
         }
         const ob::PlannerStatus status = innerStep(ptc, run, st, goal, seed, words);
@@ -697,7 +677,11 @@ namespace ompl_semantic
         std::uint64_t tries = 0;
         // Aligned at the opening of the goal hole or of a through hole the rules constrain; else of random orientation.
         const bool aligned = options_.keyConfigurations && bd.opening && (next == run.target.placeIndex || passage);
-        if (aligned && next == run.target.placeIndex)
+        if (aligned && next == run.target.placeIndex && run.q.action.identity == "extract" &&
+            KeyMotions(si_, env_->freeSpace()).withdrawalKey(run.current.get(), run.target.region,
+                                                             std::max(2.0 * run.clearance, 1e-3), key))
+            found = (tries = 1) > 0;  // the straight withdrawal's own key: where the object is, short of the opening
+        else if (aligned && next == run.target.placeIndex)
             found = alignedKey(run.target.region, run.clearance, ptc, run.current.get(), key, tries);
         else if (aligned)
         {

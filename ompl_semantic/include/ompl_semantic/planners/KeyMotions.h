@@ -62,6 +62,12 @@ namespace ompl_semantic
         bool pastFarOpening(const InsertionRegion &entry, const PassageSpec &passage, double objectLength,
                             const Eigen::Quaterniond &rotation, ompl::base::State *exit) const;
 
+        /** \brief The key configuration of an extract: \a current (the object in its hole, aligned) translated along
+            the region's axis (out of the hole) until its leading point is \a margin short of the opening, into
+            \a key; false when that state is in collision (the object is not aligned with the hole). One check. */
+        bool withdrawalKey(const ompl::base::State *current, const InsertionRegion &region, double margin,
+                           ompl::base::State *key) const;
+
         /** \brief The final insertion from \a current (a key configuration): a straight motion along the hole's axis
             to 90, 70 or 50 % of the region's depth, keeping the orientation, into a state that satisfies \a goal; only
             the deepest is tried once the condition has fired. */
