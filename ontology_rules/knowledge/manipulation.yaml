@@ -117,6 +117,3 @@ constraints:
     message: "move {?o} to {?b}: {?b} is not a place"
     deny: "action_identity(?a, move), manipulated_object(?a, ?o), reference_geometry(?a, ?b), not has_goal_place(?a)"
 
-queries:
-  - extracted_from(?action, ?hole)
-  - rejected_region(?action, ?place, ?reason)

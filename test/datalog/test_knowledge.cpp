@@ -263,7 +263,9 @@ TEST(ShippedKnowledge, ReferenceGeometryIsAPlace)
     kb.addFact("manipulated_object", {S("a7"), S("o2")}, "experiment:a7");
     kb.addFact("reference_geometry", {S("a7"), S("p1")}, "experiment:a7");
     kb.evaluate();
-    EXPECT_TRUE(kb.diagnostics().empty()) << dump(kb);
+    // The put's place is its goal place, but a put needs a box place (a floor, a footprint): the rules say so.
+    ASSERT_EQ(kb.diagnostics().size(), 1u) << dump(kb);
+    EXPECT_NE(kb.diagnostics().front().str().find("put o2 into p1: p1 is not a box place"), std::string::npos) << dump(kb);
     EXPECT_EQ(column(kb.query("goal_place(a6, ?p)")), std::vector<std::string>{"p5"});
     EXPECT_EQ(kb.query("geometric_constraint(a6, ?r, ?e, ?v)").size(), 2u);
     EXPECT_EQ(column(kb.query("goal_place(a7, ?p)")), std::vector<std::string>{"p1"});
