@@ -44,17 +44,8 @@ namespace ompl_semantic
 
         ActionGoal moveGoal(const Environment &env, const ActionSpec &a, const RigidBody &object)
         {
+            checkMoveTarget(env, a, false);
             const Eigen::Isometry3d pose = moveTargetPose(object, *a.target);
-            const Scene &scene = env.scene();
-            if (!scene.workspace.contains(object.mesh.transformed(pose).bounds()))
-                throw InputError(a.target->where, "action '" + a.id + "': move " + a.object +
-                                                      ": the goal pose puts it (partly) outside the workspace");
-            if (!env.collisionWorld(a.object)->isValid(pose))
-            {
-                const std::string other = collidingBody(env, a.object, pose);
-                throw InputError(a.target->where, "action '" + a.id + "': move " + a.object + ": the goal pose is in collision " +
-                                                      (other.empty() ? std::string("(inside another body's solid)") : "with " + other));
-            }
             return {moveRegion(object, pose, 0.5 * env.motionResolution()), env.motionResolution()};
         }
     }  // namespace
@@ -70,6 +61,22 @@ namespace ompl_semantic
                 return b.name;
         }
         return "";
+    }
+
+    void checkMoveTarget(const Environment &env, const ActionSpec &a, bool fixedBodiesOnly)
+    {
+        const RigidBody &object = *env.scene().body(a.object);
+        const Eigen::Isometry3d pose = moveTargetPose(object, *a.target);
+        const std::string what = "action '" + a.id + "': move " + a.object + ": the goal pose ";
+        if (!env.scene().workspace.contains(object.mesh.transformed(pose).bounds()))
+            throw InputError(a.target->where, what + "puts it (partly) outside the workspace");
+        if (env.collisionWorld(a.object)->isValid(pose))
+            return;
+        const std::string other = collidingBody(env, a.object, pose);
+        if (other.empty())  // no surface touches: it lies inside a solid
+            throw InputError(a.target->where, what + "is in collision (inside another body's solid)");
+        if (!fixedBodiesOnly || !env.scene().body(other)->movable)
+            throw InputError(a.target->where, what + "is in collision with " + other);
     }
 
     void emitPlaceFacts(const Environment &env, dl::KnowledgeBase &kb)

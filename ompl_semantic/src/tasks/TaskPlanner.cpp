@@ -58,24 +58,6 @@ namespace ompl_semantic::tasks
             return in;
         }
 
-        /** A move's goal pose must lie in the workspace and clear of the fixed bodies (movable ones may be elsewhere
-            by then: the query checks against them). */
-        void checkMoveTarget(const Environment &env, const ActionSpec &a)
-        {
-            const RigidBody &object = *env.scene().body(a.object);
-            const Eigen::Isometry3d pose = moveTargetPose(object, *a.target);
-            const std::string what = "action '" + a.id + "': move " + a.object + ": the goal pose ";
-            if (!env.scene().workspace.contains(object.mesh.transformed(pose).bounds()))
-                throw InputError(a.target->where, what + "puts it (partly) outside the workspace");
-            if (env.collisionWorld(a.object)->isValid(pose))
-                return;
-            const std::string other = collidingBody(env, a.object, pose);
-            if (other.empty())  // no surface touches: it lies inside a solid
-                throw InputError(a.target->where, what + "is in collision (inside another body's solid)");
-            if (!env.scene().body(other)->movable)
-                throw InputError(a.target->where, what + "is in collision with " + other);
-        }
-
         /** Where an action leaves its object: in a hole after an insert, out of any after the others. */
         void track(std::set<std::string> &inHole, const ActionSpec &a)
         {
@@ -121,7 +103,7 @@ namespace ompl_semantic::tasks
             if (!a.reference.empty() && !scene.body(a.reference) && !scene.place(a.reference))
                 throw InputError(a.where, "action '" + a.id + "': no body or place named '" + a.reference + "'");
             if (a.target)
-                checkMoveTarget(env, a);
+                checkMoveTarget(env, a, true);
             const bool in = inHole.count(a.object) > 0;
             const std::string by = leftBy.count(a.object) ? "action '" + leftBy[a.object] + "'" : "the scene";
             if (in && a.identity != "extract")

@@ -76,6 +76,11 @@ namespace ompl_semantic
         inside a solid without touching a surface). */
     std::string collidingBody(const Environment &env, const std::string &object, const Eigen::Isometry3d &pose);
 
+    /** \brief A move's goal pose must put the object inside the workspace and clear of the other bodies; with
+        \a fixedBodiesOnly, of the fixed ones (a task checks before planning, when the movable ones may be elsewhere
+        by then). \throws InputError located at the pose when it does not. */
+    void checkMoveTarget(const Environment &env, const ActionSpec &action, bool fixedBodiesOnly);
+
     struct ActionGoal
     {
         InsertionRegion region;
