@@ -113,6 +113,24 @@ TEST(SceneUpdate, FactoryMeshPegSeatedEqualsAFreshBuild)
     checkSeating(Environment::load(source("scenes/external/factory_round_8mm_loose.yaml")), "peg", "P2");
 }
 
+TEST(SceneUpdate, PenPutAsideIntoABoxPlaceAndBackEqualsFreshBuilds)
+{
+    // The region place ASIDE shares faces with the default place: moving the pen into it and out of it again
+    // changes them only near the pen, and the borders found from the faces kept and found anew must be those of
+    // a fresh build.
+    auto env = Environment::load(source("scenes/tasks/pen_maintenance/scene.yaml"));
+    Eigen::Isometry3d lying = Eigen::Isometry3d::Identity();
+    lying.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    lying.translation() = Eigen::Vector3d(-0.09, 0.0, 0.0051);
+    SceneUpdate u;
+    std::shared_ptr<const Environment> aside = env->withBodyAt("pen1", lying, &u);
+    expectSameModel(*aside, Environment(movedScene(*env, "pen1", lying)));
+    EXPECT_FALSE(u.fullRebuild);
+    EXPECT_GT(u.cellsKept, 0u);
+    ASSERT_FALSE(aside->freeSpace().bordersOf(aside->freeSpace().placeAt(lying.translation())).empty());
+    checkSeating(aside, "pen1", "P2");
+}
+
 TEST(SceneUpdate, ABodyThatOwnsHolesIsRebuiltWhole)
 {
     auto env = Environment::load(source("scenes/shape_sorter/scene.yaml"));

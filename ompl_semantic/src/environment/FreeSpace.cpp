@@ -4,15 +4,17 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
-#include <unordered_map>
 #include <stdexcept>
 
 #include <fcl/narrowphase/collision.h>
 #include <fcl/geometry/shape/box.h>
 
 #include "BorderSearch.h"
+#include "LeafIndex.h"
+#include "SharedFaces.h"
 #include "PlaceGrid.h"
 #include "ompl_semantic/environment/CollisionWorld.h"
 
@@ -20,56 +22,6 @@ namespace ompl_semantic
 {
     namespace
     {
-        /** The octree's leaves keyed by (depth, integer coordinates at that depth), for an O(depth log n) lookup
-            of the leaf at a point. */
-        class LeafIndex
-        {
-        public:
-            LeafIndex(const std::vector<Cell> &cells, const Eigen::AlignedBox3d &workspace, int maxDepth)
-              : workspace_(workspace), maxDepth_(maxDepth)
-            {
-                for (const auto &c : cells)
-                    index_[key(c.box.center(), c.depth)] = &c;
-            }
-
-            /** The leaf that holds \a q, or nullptr outside the workspace. */
-            const Cell *at(const Eigen::Vector3d &q) const
-            {
-                if (!workspace_.contains(q))
-                    return nullptr;
-                for (int d = maxDepth_; d >= 0; --d)
-                {
-                    auto it = index_.find(key(q, d));
-                    if (it != index_.end())
-                        return it->second;
-                }
-                return nullptr;
-            }
-
-        private:
-            std::array<long, 4> key(const Eigen::Vector3d &q, int d) const
-            {
-                const double cells = std::ldexp(1.0, d);
-                std::array<long, 4> k{d, 0, 0, 0};
-                for (int a = 0; a < 3; ++a)
-                    k[a + 1] = static_cast<long>(std::floor((q[a] - workspace_.min()[a]) / workspace_.sizes()[a] * cells));
-                return k;
-            }
-            Eigen::AlignedBox3d workspace_;
-            int maxDepth_;
-            struct KeyHash
-            {
-                std::size_t operator()(const std::array<long, 4> &k) const
-                {
-                    std::uint64_t h = static_cast<std::uint64_t>(k[0]);
-                    for (int i = 1; i < 4; ++i)
-                        h = h * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(k[i]);
-                    return static_cast<std::size_t>(h ^ (h >> 29));
-                }
-            };
-            std::unordered_map<std::array<long, 4>, const Cell *, KeyHash> index_;
-        };
-
         /** The octant \a k (bit a set: the upper half along axis a) of an octree node. */
         Eigen::AlignedBox3d childBox(const Eigen::AlignedBox3d &box, int k)
         {
@@ -136,7 +88,20 @@ namespace ompl_semantic
     {
         std::vector<std::shared_ptr<CollisionBody>> bodies;
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
-        std::vector<std::vector<Eigen::AlignedBox3d>> triangleBoxes;  ///< per body, world frame
+        std::vector<std::shared_ptr<const std::vector<Eigen::AlignedBox3d>>> triangleBoxes;  ///< per body, world frame
+
+        /** The world boxes of the triangles of body \a b, \a cb: the previous free space's when it is the same
+            body at the same pose (an update), else computed. */
+        std::shared_ptr<const std::vector<Eigen::AlignedBox3d>> worldTriangleBoxes(std::size_t b, const CollisionBody &cb) const
+        {
+            if (previous && b < previous->impl_->bodies.size() && previous->impl_->bodies[b].get() == &cb)
+                return previous->impl_->triangleBoxes[b];
+            auto boxes = std::make_shared<std::vector<Eigen::AlignedBox3d>>(static_cast<std::size_t>(cb.geometry->num_tris));
+            for (int t = 0; t < cb.geometry->num_tris; ++t)
+                for (int k = 0; k < 3; ++k)
+                    (*boxes)[static_cast<std::size_t>(t)].extend(cb.pose * cb.geometry->vertices[cb.geometry->tri_indices[t][k]]);
+            return boxes;
+        }
         std::vector<std::vector<int>> remap;                           ///< per body, scratch of subObject(), -1
         double margin = 0.0;
         std::unique_ptr<detail::PlaceGrid> places;
@@ -152,51 +117,94 @@ namespace ompl_semantic
             return k == 0 ? n : n + "_" + std::to_string(k + 1);
         }
 
-        /** An update after bodies moved (FreeSpace's update constructor): the previous leaves by (depth, index),
-            the world boxes the moved bodies left and entered, and how many leaves were taken over. */
+        /** An update after bodies moved (FreeSpace's update constructor): the previous leaves in Morton order,
+            the moved bodies at their two poses, and how many leaves were taken over. */
         const FreeSpace *previous = nullptr;
-        std::unordered_map<std::uint64_t, int> previousLeaves;
-        std::vector<Eigen::AlignedBox3d> changed;
+        std::unique_ptr<detail::LeafIndex> previousLeaves;
+        /** A moved body at one of its two poses, with its FCL object and world box there. */
+        struct ChangedPose
+        {
+            std::shared_ptr<const CollisionBody> body;
+            std::unique_ptr<fcl::CollisionObjectd> object;
+            Eigen::AlignedBox3d bounds;
+        };
+        std::vector<ChangedPose> changed;
         std::size_t reused = 0;
-        Eigen::AlignedBox3d reclassified;  ///< every node classified anew
+        /** Per moved pose (as in changed), the leaves classified anew or cut from a previous leaf nearest to it:
+            where faces between cells may differ from the previous ones. */
+        std::vector<Eigen::AlignedBox3d> reclassified;
 
-        /** True if a node classified anew, grown by a finest cell, meets a region place (grown the same): only then
-            can a face shared by a region place's free cells and another place's have changed. */
+        /** Counts the leaf \a box in the part of reclassified of the moved pose nearest to it. */
+        void markChanged(const Eigen::AlignedBox3d &box)
+        {
+            reclassified.resize(changed.size());
+            std::size_t nearest = 0;
+            double best = std::numeric_limits<double>::infinity();
+            for (std::size_t i = 0; i < changed.size(); ++i)
+                if (const double d = changed[i].bounds.squaredExteriorDistance(box.center()); d < best)
+                {
+                    best = d;
+                    nearest = i;
+                }
+            reclassified[nearest].extend(box);
+        }
+
+        /** True if a leaf classified anew or cut from a previous leaf, grown by a finest cell, meets a region place
+            (grown the same): only then can a face shared by a region place's free cells and another place's have
+            changed. */
         bool regionFacesMayChange(const Scene &scene, int maxDepth) const
         {
-            if (reclassified.isEmpty())
-                return false;
-            const double finest = scene.workspace.sizes().maxCoeff() / static_cast<double>(1ULL << maxDepth);
-            Eigen::AlignedBox3d near = reclassified;
-            near.min().array() -= 2.0 * finest;
-            near.max().array() += 2.0 * finest;
-            for (std::size_t i = 1; i < scene.places.size(); ++i)
-                if (scene.places[i].kind != Place::Kind::Hole && near.intersects(scene.places[i].worldBounds()))
-                    return true;
+            for (const auto &near : changeZones(scene, maxDepth))
+                for (std::size_t i = 1; i < scene.places.size(); ++i)
+                    if (scene.places[i].kind != Place::Kind::Hole && near.intersects(scene.places[i].worldBounds()))
+                        return true;
             return false;
         }
 
-        /** The key of the octree node \a box at \a depth: its depth and integer position at that depth. */
-        std::uint64_t nodeKey(const Eigen::AlignedBox3d &box, int depth, const Eigen::AlignedBox3d &workspace) const
+        /** The parts of reclassified, each grown by two finest cells: a face of a cell outside all of them is
+            between two unchanged cells. */
+        std::vector<Eigen::AlignedBox3d> changeZones(const Scene &scene, int maxDepth) const
         {
-            std::uint64_t key = static_cast<std::uint64_t>(depth);
-            for (int a = 0; a < 3; ++a)
-            {
-                const double cell = workspace.sizes()[a] / static_cast<double>(1ULL << depth);
-                const auto i = static_cast<std::uint64_t>(std::llround((box.min()[a] - workspace.min()[a]) / cell));
-                key = (key << 20) | (i & 0xFFFFF);
-            }
-            return key;
+            const double finest = scene.workspace.sizes().maxCoeff() / static_cast<double>(1ULL << maxDepth);
+            std::vector<Eigen::AlignedBox3d> zones;
+            for (Eigen::AlignedBox3d near : reclassified)
+                if (!near.isEmpty())
+                {
+                    near.min().array() -= 2.0 * finest;
+                    near.max().array() += 2.0 * finest;
+                    zones.push_back(near);
+                }
+            return zones;
         }
 
-        /** True if the cell \a box (grown by the margin) meets a box a moved body left or entered. */
+        std::vector<detail::SharedFace> sharedFaces;  ///< between free cells of two region places, in rank order
+
+        /** True if FCL finds the box \a box touching the surface of the moved body \a c. */
+        static bool touches(const ChangedPose &c, const Eigen::AlignedBox3d &box)
+        {
+            const Eigen::Vector3d size = box.sizes();
+            fcl::CollisionObjectd cell(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()),
+                                       Eigen::Matrix3d::Identity(), box.center());
+            cell.computeAABB();
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            fcl::collide(c.object.get(), &cell, request, result);  // the body first, as cellState asks
+            return result.isCollision();
+        }
+
+        /** True if the cell \a box, grown by the margin, meets a moved body at its old or new pose: its surface or
+            its solid holding the centre. Only such a cell can be classified differently than before; the others
+            keep their leaves. (Not "the cell touches the body's new surface, so it is Mixed": FCL may answer a
+            face flush with a cell's differently for the body's whole model and for the part of it near the cell
+            that cellState asks, so the cell is classified as a fresh build would.) */
         bool meetsChange(const Eigen::AlignedBox3d &box) const
         {
             Eigen::AlignedBox3d grown = box;
             grown.min().array() -= margin;
             grown.max().array() += margin;
             for (const auto &c : changed)
-                if (grown.intersects(c))
+                if (grown.intersects(c.bounds) &&
+                    (touches(c, grown) || c.body->inside->contains(c.body->inversePose * grown.center())))
                     return true;
             return false;
         }
@@ -235,7 +243,7 @@ namespace ompl_semantic
                 n.narrow = p.narrow;
                 n.owned = p.owned;
                 n.narrowTriangles = p.narrowTriangles;
-                const auto &boxes = triangleBoxes[p.body];
+                const auto &boxes = *triangleBoxes[p.body];
                 for (int t : p.triangles)
                     if (grown.intersects(boxes[static_cast<std::size_t>(t)]))
                         n.triangles.push_back(t);
@@ -319,11 +327,7 @@ namespace ompl_semantic
             obj->computeAABB();
             impl_->objects.push_back(std::move(obj));
             impl_->bodies.push_back(cb);
-            std::vector<Eigen::AlignedBox3d> boxes(static_cast<std::size_t>(cb->geometry->num_tris));
-            for (int t = 0; t < cb->geometry->num_tris; ++t)
-                for (int k = 0; k < 3; ++k)
-                    boxes[static_cast<std::size_t>(t)].extend(cb->pose * cb->geometry->vertices[cb->geometry->tri_indices[t][k]]);
-            impl_->triangleBoxes.push_back(std::move(boxes));
+            impl_->triangleBoxes.push_back(impl_->worldTriangleBoxes(impl_->triangleBoxes.size(), *cb));
         }
         impl_->remap.resize(bodies.size());
         // Far above FCL's GJK tolerance (1e-6): a triangle farther than this from a cell cannot be found touching it.
@@ -342,24 +346,34 @@ namespace ompl_semantic
             borders_ = impl_->previous->borders_;
             edges_ = impl_->previous->edges_;
             impl_->placeBorders = impl_->previous->impl_->placeBorders;
+            impl_->sharedFaces = impl_->previous->impl_->sharedFaces;
         }
         else
             deriveBorders();
     }
 
     FreeSpace::FreeSpace(const Scene &scene, const FreeSpace &previous,
-                         std::vector<std::shared_ptr<CollisionBody>> bodies, std::vector<Eigen::AlignedBox3d> changed)
+                         std::vector<std::shared_ptr<CollisionBody>> bodies, const std::vector<Moved> &moved)
       : scene_(scene), maxDepth_(previous.maxDepth_), impl_(std::make_shared<Impl>())
     {
         impl_->previous = &previous;
-        impl_->changed = std::move(changed);
+        for (const auto &m : moved)
+            for (const auto &body : {m.before, m.after})
+            {
+                Impl::ChangedPose c;
+                c.body = body;
+                c.object = std::make_unique<fcl::CollisionObjectd>(body->geometry, body->pose.linear(),
+                                                                   body->pose.translation());
+                c.object->computeAABB();
+                const fcl::AABBd &aabb = c.object->getAABB();
+                c.bounds = Eigen::AlignedBox3d(aabb.min_, aabb.max_);
+                impl_->changed.push_back(std::move(c));
+            }
         cells_.reserve(previous.cells_.size() + previous.cells_.size() / 8);
-        for (std::size_t i = 0; i < previous.cells_.size(); ++i)
-            impl_->previousLeaves[impl_->nodeKey(previous.cells_[i].box, previous.cells_[i].depth, scene.workspace)] =
-                static_cast<int>(i);
+        impl_->previousLeaves = std::make_unique<detail::LeafIndex>(previous.cells_, scene.workspace, maxDepth_);
         build(std::move(bodies));
         impl_->previous = nullptr;
-        impl_->previousLeaves.clear();
+        impl_->previousLeaves.reset();
     }
 
     std::size_t FreeSpace::reusedCells() const
@@ -369,30 +383,23 @@ namespace ompl_semantic
 
     void FreeSpace::Impl::reuse(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth)
     {
-        const Eigen::AlignedBox3d &ws = fs.scene_.workspace;
-        for (int d = depth; d >= 0; --d)
+        const std::size_t holding = previousLeaves->holding(box, depth);
+        const Cell &leaf = previous->cells_[static_cast<std::size_t>(previousLeaves->cell(holding))];
+        if (leaf.depth <= depth)  // the node, or a part of a previous leaf
         {
-            // The ancestor at depth d holds the node's minimum corner: its box is found by flooring that corner.
-            Eigen::AlignedBox3d at;
-            for (int a = 0; a < 3; ++a)
-            {
-                const double cell = ws.sizes()[a] / static_cast<double>(1ULL << d);
-                const double lo = ws.min()[a] + cell * std::floor((box.min()[a] - ws.min()[a]) / cell + 1e-9);
-                at.min()[a] = lo;
-                at.max()[a] = lo + cell;
-            }
-            auto it = previousLeaves.find(nodeKey(at, d, ws));
-            if (it == previousLeaves.end())
-                continue;
-            Cell c = previous->cells_[static_cast<std::size_t>(it->second)];
+            Cell c = leaf;
             c.box = box;
             c.depth = depth;
             fs.cells_.push_back(c);
             ++reused;
+            if (leaf.depth != depth)  // the faces between cells are finer there than before
+                markChanged(box);
             return;
         }
-        for (int k = 0; k < 8; ++k)
-            reuse(fs, childBox(box, k), depth + 1);
+        const auto [first, last] = previousLeaves->inside(box, depth);  // the node was split: its leaves, in order
+        for (std::size_t i = first; i < last; ++i)
+            fs.cells_.push_back(previous->cells_[static_cast<std::size_t>(previousLeaves->cell(i))]);
+        reused += last - first;
     }
 
     int FreeSpace::placeAt(const Eigen::Vector3d &p) const
@@ -481,8 +488,6 @@ namespace ompl_semantic
             reuse(fs, box, depth);
             return;
         }
-        if (previous)
-            reclassified.extend(box);
         const Cell::State state = cellState(box, nearby);
         bool split = depth < fs.maxDepth_ && state == Cell::State::Mixed;
         int place = -1;
@@ -503,6 +508,8 @@ namespace ompl_semantic
         c.depth = depth;
         c.place = place;
         fs.cells_.push_back(c);
+        if (previous)
+            markChanged(box);
     }
 
     void FreeSpace::Impl::classifyChildren(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby)
@@ -519,7 +526,10 @@ namespace ompl_semantic
         for (int k = 0; k < 8; ++k)
         {
             const Eigen::AlignedBox3d child = childBox(box, k);
-            classify(fs, child, depth + 1, near(nearby, child));
+            if (previous && !meetsChange(child))
+                reuse(fs, child, depth + 1);  // before the triangles near it are gathered: none are needed
+            else
+                classify(fs, child, depth + 1, near(nearby, child));
         }
     }
 
@@ -619,26 +629,15 @@ namespace ompl_semantic
             anyRegion = anyRegion || places[i].kind != Place::Kind::Hole;
         if (!anyRegion)  // only region places meet other places through cell faces
             return;
-        const LeafIndex leaves(cells_, scene_.workspace, maxDepth_);
+        const detail::LeafIndex leaves(cells_, scene_.workspace, maxDepth_);
+        // After an update, only the faces near what changed are found again (the rest are those of the previous
+        // free space); the borders follow from all of them in the same order as from a fresh scan.
+        impl_->sharedFaces = impl_->previous ? detail::updateSharedFaces(impl_->previous->impl_->sharedFaces, cells_, places,
+                                                                         leaves, impl_->changeZones(scene_, maxDepth_))
+                                             : detail::findSharedFaces(cells_, places, leaves);
         std::map<std::pair<int, int>, std::vector<CellFace>> faces;
-        for (const auto &c : cells_)
-        {
-            if (c.state != Cell::State::Free || places[c.place].kind == Place::Kind::Hole)
-                continue;
-            for (int a = 0; a < 3; ++a)
-                for (int s : {-1, 1})
-                {
-                    Eigen::Vector3d q = c.box.center();
-                    q[a] = (s > 0 ? c.box.max()[a] : c.box.min()[a]) + s * 1e-9;
-                    const Cell *n = leaves.at(q);
-                    if (!n || n->state != Cell::State::Free || n->place == c.place ||
-                        places[n->place].kind == Place::Kind::Hole || c.place > n->place)
-                        continue;
-                    Eigen::Vector3d dir = Eigen::Vector3d::Zero();
-                    dir[a] = s;
-                    faces[{c.place, n->place}].push_back({q, dir});
-                }
-        }
+        for (const auto &f : impl_->sharedFaces)
+            faces[{f.placeA, f.placeB}].push_back({f.point, f.direction});
         for (const auto &[key, list] : faces)
             borders_.push_back(faceBorder(key.first, key.second, impl_->borderName(places, key.first, key.second), list));
     }

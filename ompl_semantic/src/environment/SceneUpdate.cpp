@@ -59,11 +59,12 @@ namespace ompl_semantic
         auto cb = std::make_shared<CollisionBody>(*bodies_[moved]);  // the same geometry, the new pose
         cb->pose = pose;
         cb->inversePose = pose.inverse();
+        const FreeSpace::Moved change{bodies_[moved], cb};
         bodies_[moved] = cb;
         for (const auto &body : scene_.bodies)
             if (body.movable)
                 worlds_[body.name] = std::make_shared<const CollisionWorld>(scene_, body.name, bodies_);
-        freeSpace_ = std::make_unique<FreeSpace>(scene_, previous.freeSpace(), bodies_, changed);
+        freeSpace_ = std::make_unique<FreeSpace>(scene_, previous.freeSpace(), bodies_, std::vector{change});
         update.cellsKept = freeSpace_->reusedCells();
         update.cellsClassified = freeSpace_->cells().size() - update.cellsKept;
 

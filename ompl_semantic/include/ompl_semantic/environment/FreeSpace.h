@@ -55,12 +55,17 @@ namespace ompl_semantic
         FreeSpace(const Scene &scene, int maxDepth);
         /** \brief As above, classifying cells against the already built \a bodies (from makeSceneBodies(scene)). */
         FreeSpace(const Scene &scene, int maxDepth, std::vector<std::shared_ptr<struct CollisionBody>> bodies);
-        /** \brief The free space of \a scene, where only bodies within the world boxes \a changed differ from the
-            scene of \a previous (a body moved out of one box into another; places unchanged): the octree cells that
-            meet no changed box are taken from \a previous, the others classified as the constructor above does.
-            The result equals a fresh build of \a scene. \a previous is read during the call only. */
+        /** \brief A body of \a previous's scene that moved: its collision body before and after the move. */
+        struct Moved
+        {
+            std::shared_ptr<const struct CollisionBody> before, after;
+        };
+        /** \brief The free space of \a scene, where only the bodies \a moved differ from the scene of \a previous
+            (places unchanged): the octree cells that meet none of them at either pose (its surface, or its solid
+            holding the cell's centre) are taken from \a previous, the others classified as the constructor above
+            does. The result equals a fresh build of \a scene. \a previous is read during the call only. */
         FreeSpace(const Scene &scene, const FreeSpace &previous, std::vector<std::shared_ptr<struct CollisionBody>> bodies,
-                  std::vector<Eigen::AlignedBox3d> changed);
+                  const std::vector<Moved> &moved);
         /** \brief The leaves the update constructor took over from the previous free space (0 for a fresh build). */
         std::size_t reusedCells() const;
 
