@@ -10,3 +10,15 @@ actions:
   - {id: insert_rod, identity: insert, object: rod, reference: board, constraints: [shape_aligned]}
   - {id: insert_wedge, identity: insert, object: wedge, reference: board, constraints: [shape_aligned]}
 planning: {strategy: GTO, planner: RRTConnect, time: 30, seed: 1}
+# As a campaign (`ompl-semantic bench` on this file): each run is the whole task, for each planner below, every
+# action of it planned by that planner given the same goal region (docs/tasks.md, docs/results/).
+campaign:
+  unit: task
+  runs: 10
+  time: 5
+  seed: 1
+  planners:
+    - {strategy: GTO}
+    - {strategy: GO}
+    - {planner: RRTConnect}
+    - {planner: KPIECE1}

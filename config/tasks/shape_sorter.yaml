@@ -9,7 +9,8 @@ actions:
   - {id: insert_o5, identity: insert, object: O5, reference: O1, constraints: [shape_aligned]}
 planning: {strategy: GTO, planner: RRTConnect, time: 30, seed: 1}
 # As a campaign, `bench` plans each insertion alone on the scene as the file gives it: the single-action GTO medians
-# the whole task is compared with (docs/results/2026-12-17-tasks.md).
+# the whole task is compared with (docs/results/2026-12-17-tasks.md). `bench --unit task` runs the whole task
+# instead, for each planner below.
 campaign:
   runs: 20
   time: 30

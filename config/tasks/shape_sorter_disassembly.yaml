@@ -12,3 +12,15 @@ actions:
   - {id: extract_o5, identity: extract, object: O5, reference: O1}
   - {id: tray_o5, identity: put, object: O5, reference: TRAY_S}
 planning: {strategy: GTO, planner: RRTConnect, time: 30, seed: 1}
+# As a campaign (`ompl-semantic bench` on this file): each run is the whole task, for each planner below, every
+# action of it planned by that planner given the same goal region (docs/tasks.md, docs/results/).
+campaign:
+  unit: task
+  runs: 10
+  time: 5
+  seed: 1
+  planners:
+    - {strategy: GTO}
+    - {strategy: GO}
+    - {planner: RRTConnect}
+    - {planner: KPIECE1}

@@ -3,3 +3,4 @@ ompl_semantic_add_test(tasks_test_actions test_actions.cpp ompl_semantic::ompl_s
 ompl_semantic_add_test(tasks_test_task test_task.cpp ompl_semantic::ompl_semantic)
 target_compile_definitions(tasks_test_task PRIVATE OMPL_SEMANTIC_CLI="$<TARGET_FILE:ompl-semantic>")
 add_dependencies(tasks_test_task ompl-semantic)
+ompl_semantic_add_test(tasks_test_task_campaign test_task_campaign.cpp ompl_semantic::ompl_semantic)

@@ -1,4 +1,5 @@
 // ompl-semantic bench CAMPAIGN.yaml [--runs N] [--time S] [--out DIR] [--only NAME,...] [--resume] [--shard I/N]
+//                    [--unit action|task]
 // ompl-semantic merge DIR... --out DIR
 #include <csignal>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "ompl_semantic/experiments/CampaignMerge.h"
 #include "ompl_semantic/experiments/CampaignRunner.h"
 #include "ompl_semantic/planners/StopRequest.h"
+#include "ompl_semantic/tasks/TaskCampaign.h"
 
 namespace ompl_semantic::cli
 {
@@ -22,6 +24,7 @@ namespace ompl_semantic::cli
         std::string only;
         std::string shard;
         bool quiet = false;
+        std::string unit;
         std::vector<std::string> mergeDirs;
         std::string mergeOut;
 
@@ -49,6 +52,21 @@ namespace ompl_semantic::cli
             sigaction(SIGINT, &action, nullptr);
             sigaction(SIGTERM, &action, nullptr);
         }
+
+        /** `campaign: {unit: task}`: every entry plans the whole task, run after run. */
+        int runWholeTasks(const Campaign &campaign)
+        {
+            const tasks::TaskCampaignOutcome outcome =
+                tasks::runTaskCampaign(campaign, tasks::loadTask(campaignFile), options);
+            std::cout << outcome.summary;
+            if (outcome.interrupted)
+            {
+                std::cerr << "bench: interrupted; " << outcome.ran << " whole tasks finished and kept in " << options.out
+                          << " (a task campaign has no --resume: run it again).\n";
+                return 128 + (caughtSignal ? caughtSignal : SIGINT);
+            }
+            return 0;
+        }
     }  // namespace
 
     void addBenchCommand(CLI::App &app)
@@ -69,6 +87,9 @@ namespace ompl_semantic::cli
                 return {};
             });
         cmd->add_flag("--quiet", quiet, "no progress line");
+        cmd->add_option("--unit", unit, "what one run is: 'action' (each action alone) or 'task' (the whole task); "
+                                        "overrides the campaign's 'unit'")
+            ->check(CLI::IsMember({"action", "task"}));
 
         CLI::App *merge = app.add_subcommand("merge", "Combine the output directories of campaign shards into one");
         merge->add_option("dirs", mergeDirs, "the --out directories of `bench --shard` runs")->required()->check(CLI::ExistingDirectory);
@@ -78,7 +99,9 @@ namespace ompl_semantic::cli
     int runBench()
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        const Campaign campaign = loadCampaign(campaignFile);
+        Campaign campaign = loadCampaign(campaignFile);
+        if (!unit.empty())
+            campaign.wholeTask = unit == "task";
         std::size_t start = 0;
         while (!only.empty() && start <= only.size())
         {
@@ -92,6 +115,8 @@ namespace ompl_semantic::cli
             std::sscanf(shard.c_str(), "%u/%u", &options.shardIndex, &options.shardCount);
         options.progress = !quiet;
         installSignalHandlers();
+        if (campaign.wholeTask)
+            return runWholeTasks(campaign);
         const CampaignOutcome outcome = runCampaign(campaign, options);
         std::cout << outcome.summary;
         if (outcome.interrupted)

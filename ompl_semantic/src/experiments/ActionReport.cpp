@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "CampaignLog.h"
-#include "Statistics.h"
+#include "ompl_semantic/experiments/Statistics.h"
 
 namespace ompl_semantic::campaign
 {

@@ -1,4 +1,4 @@
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 
 #include <cerrno>
 #include <cstring>

@@ -88,6 +88,7 @@ namespace ompl_semantic
         c.time = r.positive("time", 60.0);
         c.memory = r.positive("memory", 4096.0);
         c.seed = static_cast<std::uint32_t>(r.integer("seed", 1, 0, 2147483647));
+        c.wholeTask = r.oneOf("unit", {"action", "task"}, "action") == "task";
         const YAML::Node ps = r.required("planners");
         if (!ps.IsSequence() || ps.size() == 0)
             r.fail(ps, "'planners' must be a non-empty list");

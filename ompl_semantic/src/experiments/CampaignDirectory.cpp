@@ -1,6 +1,6 @@
 #include "CampaignDirectory.h"
 
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 #include "ompl_semantic/environment/InputError.h"
 
 namespace ompl_semantic::campaign

@@ -5,7 +5,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Time.h>
 
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 
 namespace ompl_semantic::campaign
 {

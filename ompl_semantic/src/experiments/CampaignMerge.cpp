@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 #include "CampaignDirectory.h"
 #include "RunRecord.h"
 #include "ompl_semantic/environment/InputError.h"

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 #include "CampaignDatabase.h"
 
 namespace ompl_semantic::campaign

@@ -6,7 +6,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "ActionReport.h"
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 #include "CampaignDatabase.h"
 #include "CampaignDirectory.h"
 #include "CampaignPlots.h"

@@ -12,7 +12,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 #include "CampaignDirectory.h"
 #include "CampaignShard.h"
 #include "Oracle.h"

@@ -6,9 +6,9 @@
 
 #include <ompl/base/ScopedState.h>
 
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 #include "RunRecord.h"
-#include "Statistics.h"
+#include "ompl_semantic/experiments/Statistics.h"
 #include "ompl_semantic/environment/CollisionWorld.h"
 #include "ompl_semantic/environment/Environment.h"
 #include "ompl_semantic/query/QueryConstructor.h"

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "Statistics.h"
+#include "ompl_semantic/experiments/Statistics.h"
 
 namespace ompl_semantic::campaign
 {

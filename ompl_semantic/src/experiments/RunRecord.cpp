@@ -1,6 +1,6 @@
 #include "RunRecord.h"
 
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 #include "ompl_semantic/environment/InputError.h"
 #include "ompl_semantic/validators/SweptMotionValidator.h"
 

@@ -1,4 +1,4 @@
-#include "Statistics.h"
+#include "ompl_semantic/experiments/Statistics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include "AtomicFile.h"
+#include "ompl_semantic/experiments/AtomicFile.h"
 #include "ompl_semantic/environment/CollisionWorld.h"
 #include "ompl_semantic/environment/Environment.h"
 #include "ompl_semantic/environment/Mesh.h"

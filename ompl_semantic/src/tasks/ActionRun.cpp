@@ -10,6 +10,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
+#include "ompl_semantic/planners/StockPlanner.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 #include "ompl_semantic/validators/SweptMotionValidator.h"
 
@@ -102,6 +103,26 @@ namespace ompl_semantic::tasks
             return nullptr;
         }
 
+        /** The planner of one action: the settings' own maker's, or the strategy with its inner planner; with the
+            settings' time limit either way. */
+        ompl::base::PlannerPtr makePlanner(const ompl::base::SpaceInformationPtr &si,
+                                           const std::shared_ptr<const Environment> &env, const PlanSettings &settings)
+        {
+            if (!settings.makePlanner)
+            {
+                auto ml = std::make_shared<MultiLevelPlanner>(si, env, settings.strategy, strategyOptions(settings.strategy));
+                ml->setInnerPlanner(settings.planner);
+                ml->setTimeLimit(settings.time);
+                return ml;
+            }
+            ompl::base::PlannerPtr planner = settings.makePlanner(si, env);
+            if (const auto ml = std::dynamic_pointer_cast<MultiLevelPlanner>(planner))
+                ml->setTimeLimit(settings.time);
+            else if (const auto stock = std::dynamic_pointer_cast<StockPlanner>(planner))
+                stock->setTimeLimit(settings.time);
+            return planner;
+        }
+
         /** Re-validation, length, clearance and poses of a solved run's path. */
         void recordPath(const Environment &env, const ActionSpec &action, const ompl::geometric::PathGeometric &path,
                         ActionOutcome &out)
@@ -134,18 +155,21 @@ namespace ompl_semantic::tasks
             return out;
         out.proof = query->goalPlaceProof;
 
-        auto planner = std::make_shared<MultiLevelPlanner>(si, env, settings.strategy, strategyOptions(settings.strategy));
-        planner->setInnerPlanner(settings.planner);
+        const ompl::base::PlannerPtr planner = makePlanner(si, env, settings);
         planner->setProblemDefinition(query);
-        planner->setTimeLimit(settings.time);
         planner->setup();
         const auto t = Clock::now();
         const ompl::base::PlannerStatus status =
             planner->solve(ompl::base::timedPlannerTerminationCondition(settings.time));
         out.solveTime = since(t);
-        out.steps = planner->stepReports();
-        out.properties = planner->runProperties();
-        out.goalPlace = planner->usedGoalPlace().empty() ? query->goalPlace : planner->usedGoalPlace();
+        out.goalPlace = query->goalPlace;
+        if (const auto ml = std::dynamic_pointer_cast<MultiLevelPlanner>(planner))
+        {
+            out.steps = ml->stepReports();
+            out.properties = ml->runProperties();
+            if (!ml->usedGoalPlace().empty())
+                out.goalPlace = ml->usedGoalPlace();
+        }
         out.borders = bordersTaken(*env, *query, out.goalPlace);
         if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
         {

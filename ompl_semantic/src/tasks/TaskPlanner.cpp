@@ -77,6 +77,10 @@ namespace ompl_semantic::tasks
         settings_.knowledge = e.knowledge;
     }
 
+    TaskPlanner::TaskPlanner(TaskSpec spec, PlanSettings settings) : spec_(std::move(spec)), settings_(std::move(settings))
+    {
+    }
+
     void TaskPlanner::check(const Environment &env) const
     {
         if (!plannerRegistry().count(settings_.planner))

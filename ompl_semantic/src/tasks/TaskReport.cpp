@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "ompl_semantic/experiments/AtomicFile.h"
+
 namespace ompl_semantic::tasks
 {
     namespace
@@ -41,15 +43,7 @@ namespace ompl_semantic::tasks
             return j;
         }
 
-        void writeAtomically(const std::filesystem::path &file, const std::string &text)
-        {
-            const std::filesystem::path tmp = file.string() + ".tmp";
-            {
-                std::ofstream out(tmp);
-                out << text;
-            }
-            std::filesystem::rename(tmp, file);
-        }
+        using campaign::writeAtomically;
 
         std::string poseLine(const Eigen::Isometry3d &p)
         {

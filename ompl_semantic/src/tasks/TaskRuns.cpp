@@ -5,20 +5,14 @@
 #include <map>
 #include <sstream>
 
+#include "ompl_semantic/experiments/Statistics.h"
 #include "ompl_semantic/tasks/TaskReport.h"
 
 namespace ompl_semantic::tasks
 {
     namespace
     {
-        double median(std::vector<double> v)
-        {
-            if (v.empty())
-                return std::nan("");
-            std::sort(v.begin(), v.end());
-            const std::size_t n = v.size();
-            return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-        }
+        using campaign::median;
 
         struct ActionFigures
         {

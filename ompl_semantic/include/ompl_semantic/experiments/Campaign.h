@@ -24,6 +24,10 @@ namespace ompl_semantic
         double time = 60.0;
         double memory = 4096.0; ///< MB
         std::uint32_t seed = 1;
+        /** \brief What one run is (`unit`): each action alone on the scene as the file gives it (`action`, the
+            default), or the whole task, its actions in order on the scene each one changes (`task`, run by
+            tasks::runTaskCampaign). */
+        bool wholeTask = false;
     };
 
     /** \brief Loads a campaign file and checks every planner and parameter against the real planners.

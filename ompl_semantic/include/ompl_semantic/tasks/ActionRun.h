@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <ompl/base/Planner.h>
 
 #include "ompl_semantic/environment/Environment.h"
 #include "ompl_semantic/query/Experiment.h"
@@ -21,6 +23,11 @@ namespace ompl_semantic::tasks
         std::string planner = "RRTConnect";
         double time = 60.0;
         std::vector<std::string> knowledge;  ///< extra knowledge files
+        /** \brief Makes the planner of each action instead of \a strategy with \a planner inside (a campaign's
+            entry: a strategy with parameters, or a stock planner); its time limit is set to \a time. */
+        std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &,
+                                             const std::shared_ptr<const Environment> &)>
+            makePlanner;
     };
 
     /** \brief What planning one action gave: what a task planner needs to decide what to do next. */

@@ -49,6 +49,9 @@ namespace ompl_semantic::tasks
     {
     public:
         explicit TaskPlanner(TaskSpec spec);
+        /** \brief With the actions planned as \a settings say instead of the file's `planning` section (a campaign's
+            planner entry). */
+        TaskPlanner(TaskSpec spec, PlanSettings settings);
         /** \brief Checks the task against the scene before planning. \throws InputError (located) for an unknown
             object or reference, or an action other than extract on an object that an earlier action of the file's
             order (or the scene) leaves in a hole. */

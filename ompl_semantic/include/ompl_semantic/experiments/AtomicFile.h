@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the campaign rooms (src/experiments): reading and replacing the files of a campaign directory.
+// Reading and replacing the files of a campaign directory (also the task reports' files, tasks/).
 
 #include <filesystem>
 #include <string>

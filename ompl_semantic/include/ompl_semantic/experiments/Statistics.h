@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the campaign rooms (src/experiments): the order statistics and number formats of the report.
+// The order statistics and number formats of the campaign report (also used by the task reports, tasks/).
 
 #include <string>
 #include <vector>
