@@ -25,8 +25,13 @@ namespace ompl_semantic
         // (SweptMotionValidator); a motion that turns on the way is checked by conservative advancement, in steps
         // as short as the clearance near the opening.
         Eigen::Isometry3d pose = stateToPose(current);
+        const double angle = Eigen::Quaterniond(pose.linear()).angularDistance(orientation);
         pose.linear() = orientation.toRotationMatrix();
         poseToState(pose, turned);
+        // Already so turned (an extraction starts aligned with its hole): no motion to check, and the motion
+        // validator's advancement inside a tight hole would cost more than the rest of the step.
+        if (angle < 1e-12)
+            return si_->isValid(turned);
         return si_->isValid(turned) && si_->checkMotion(current, turned);
     }
 
