@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include <ompl/util/Console.h>
+
 #include "ompl_semantic/experiments/AtomicFile.h"
 #include "ompl_semantic/experiments/CampaignPlanner.h"
 #include "ompl_semantic/experiments/Statistics.h"
@@ -151,6 +153,10 @@ namespace ompl_semantic::tasks
         const double time = options.time > 0 ? options.time : c.time;
         TaskCampaignOutcome outcome;
         std::vector<EntryFigures> entries;
+        // As OMPL's Benchmark does for an action campaign: the planners' own messages (a stock planner set up again
+        // for each action warns every time) are not the campaign's; errors still show.
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         for (const auto &p : c.planners)
         {
             if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), p.name) == options.only.end())
@@ -178,6 +184,7 @@ namespace ompl_semantic::tasks
             if (options.progress)
                 std::fprintf(stderr, "\n");
         }
+        ompl::msg::setLogLevel(level);
         outcome.summary = summaryMarkdown(c, entries, runs, time);
         campaign::writeAtomically(fs::path(options.out) / "summary.md", outcome.summary);
         campaign::writeAtomically(fs::path(options.out) / "results.json", resultsJson(entries).dump(2) + "\n");
