@@ -9,3 +9,4 @@ ompl_semantic_add_test(planners_test_union_goal test_union_goal.cpp ompl_semanti
 target_compile_definitions(planners_test_union_goal PRIVATE OMPL_SEMANTIC_CLI="$<TARGET_FILE:ompl-semantic>")
 add_dependencies(planners_test_union_goal ompl-semantic)
 ompl_semantic_add_test(planners_test_corridor test_corridor.cpp ompl_semantic::ompl_semantic)
+ompl_semantic_add_test(planners_test_bore_chains test_bore_chains.cpp ompl_semantic::ompl_semantic)

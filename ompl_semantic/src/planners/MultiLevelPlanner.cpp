@@ -1,5 +1,7 @@
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/planners/StopRequest.h"
+#include "CandidateRun.h"
+#include "ompl_semantic/planners/BoreChain.h"
 
 #include <chrono>
 #include <limits>
@@ -67,54 +69,7 @@ namespace ompl_semantic
             return own;
         }
 
-        /** A through hole entered aligned at a border, until it is crossed. */
-        struct ThroughHoleEntry
-        {
-            InsertionRegion region;  ///< its axis from the opening entered, aligned as the passage's constraints say
-            const PassageSpec *passage = nullptr;
-        };
-
-        /** Entering the through hole \a next (\a passage) across \a border, along the direction of travel whichever of
-            its openings that is; the leading point is the goal region's. */
-        ThroughHoleEntry throughHoleEntry(const Border &border, int next, const PassageSpec &passage,
-                                          const InsertionRegion &goalRegion)
-        {
-            ThroughHoleEntry in;
-            in.passage = &passage;
-            in.region.openingCenter = border.center;
-            in.region.into = border.placeB == next ? border.normal : Eigen::Vector3d(-border.normal);
-            in.region.leadBody = goalRegion.leadBody;
-            in.region.orientation = passage.orientation;
-            in.region.orientation.primary.worldTarget = in.region.into;
-            return in;
-        }
     }  // namespace
-
-    /** What the steps of the plan to one goal place carry from one to the next. */
-    struct MultiLevelPlanner::CandidateRun
-    {
-        CandidateRun(const ob::SpaceInformationPtr &si, const PathPlanningQuery &query, const GoalCandidate &goalPlace,
-                     ob::GoalPtr goal, const RigidBody &body)
-          : q(query), target(goalPlace), targetGoal(std::move(goal)), object(body),
-            path(std::make_shared<og::PathGeometric>(si, query.getStartState(0))), current(si->getStateSpace())
-        {
-            const Eigen::Vector3d pointing = target.region.leadBody.normalized();
-            objectLength = object.extentAlong(pointing) + object.extentAlong(-pointing);
-            clearance = std::max(target.clearance, 1e-5);
-            si->getStateSpace()->copyState(current.get(), query.getStartState(0));
-        }
-
-        const PathPlanningQuery &q;
-        const GoalCandidate &target;
-        const ob::GoalPtr targetGoal;  ///< the goal of the last step
-        const RigidBody &object;
-        double objectLength = 0.0;  ///< along its pointing direction
-        double clearance = 0.0;     ///< in the goal place, at least 10 um
-        std::shared_ptr<og::PathGeometric> path;  ///< from the start to where the steps so far got
-        ob::ScopedState<> current;                ///< the end of path
-        std::optional<ThroughHoleEntry> entry;    ///< the through hole entered aligned at the last border
-        int keysFound = 0, innerSteps = 0;
-    };
 
     MultiLevelPlanner::MultiLevelPlanner(const ob::SpaceInformationPtr &si, std::shared_ptr<const Environment> env,
                                          const std::string &name, StrategyOptions options)
@@ -473,7 +428,7 @@ namespace ompl_semantic
 
     bool MultiLevelPlanner::keyStep(const ob::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
                                     ob::State *current, const ob::State *key, og::PathGeometric &path,
-                                    std::string &report)
+                                    std::string &report, bool viaCorridor)
     {
         const ob::StateSpacePtr space = si_->getStateSpace();
         const KeyMotions motions(si_, env_->freeSpace());
@@ -510,7 +465,7 @@ namespace ompl_semantic
             return finish(prefix, how + "straight");
         if (si_->checkMotion(current, key))
             return finish({}, "straight");
-        if (!options_.funnel || !corridor_)
+        if (!options_.funnel || !corridor_ || !viaCorridor)
             return false;
 
         // Out of sight (a wall, a roof on the way): the body, turned, follows the centres of the place's free cells.
@@ -589,15 +544,16 @@ namespace ompl_semantic
     {
         const std::string label = "step " + std::to_string(i + 1);
         const auto t = std::chrono::steady_clock::now();
+        std::string tried;  // the ways tried before the one that made the step (or failed last)
         auto done = [&](const std::string &how) {
             properties_[label + " time REAL"] = std::to_string(seconds(t));
-            stepReports_.push_back(label + ": " + how);
+            stepReports_.push_back(label + ": " + tried + how);
             return ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION);
         };
         auto fail = [&](const std::string &why, ob::PlannerStatus status) {
             properties_["failed step INTEGER"] = std::to_string(i + 1);
             properties_[label + " time REAL"] = std::to_string(seconds(t));
-            stepReports_.push_back(label + ": " + why);
+            stepReports_.push_back(label + ": " + tried + why);
             return ptc ? ob::PlannerStatus(ob::PlannerStatus::TIMEOUT) : status;
         };
         // The step's goal: past the far opening of the through hole being crossed, a key configuration at the
@@ -608,8 +564,14 @@ namespace ompl_semantic
         {
             ob::ScopedState<> key(si_->getStateSpace());
             const bool crossing = run.entry && run.entry->passage && run.entry->passage->placeIndex == st.place;
-            const StepGoal found =
+            StepGoal found =
                 crossing ? crossingGoal(run, st, key.get(), words) : borderKey(ptc, run, i, st, key.get(), words);
+            if (found == StepGoal::Failed && crossing && !ptc)
+            {
+                // Impossible as posed (issue 22): the next way, a key configuration at the border for the motions below.
+                tried = words + "; tried next: ";
+                found = borderKey(ptc, run, i, st, key.get(), words);
+            }
             if (found == StepGoal::Reached)
                 return done(words);
             if (found == StepGoal::Failed)
@@ -623,10 +585,17 @@ namespace ompl_semantic
         const std::uint_fast32_t seed = static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30));
         if (options_.keyConfigurations && st.border >= 0)
         {
-            // The key configuration may be in plain sight, or out of sight behind a wall.
-            if (keyStep(ptc, run.object, st.place, run.current.get(), goal->as<ob::GoalState>()->getState(), *run.path,
-                        words))
-                return done(words + " to the key configuration at border " + env_->freeSpace().borders()[st.border].name);
+            // The key configuration may be in plain sight, or out of sight behind a wall; beyond a chain of coaxial
+            // bores (issue 22), which is tried before the corridor.
+            const ob::State *key = goal->as<ob::GoalState>()->getState();
+            const std::string at = " to the key configuration at border " + env_->freeSpace().borders()[st.border].name;
+            int chained = -1;
+            const InsertionRegion *chain = chainEntry(run, st, chained);
+            if (keyStep(ptc, run.object, st.place, run.current.get(), key, *run.path, words, !chain))
+                return done(words + at);
+            if (chain && (chainStep(ptc, run, st, *chain, chained, key, words, tried) ||
+                          keyStep(ptc, run.object, st.place, run.current.get(), key, *run.path, words)))
+                return done(words + at);
         }
         if (options_.keyConfigurations && st.border < 0)
         {
@@ -649,14 +618,19 @@ namespace ompl_semantic
         // Crossing a through hole entered aligned: straight along its axis until the whole object is past the far
         // opening, with the checks of the final insertion.
         const Border &bd = env_->freeSpace().borders()[st.border];
-        const ThroughHoleEntry in = *run.entry;
+        const planner_detail::ThroughHoleEntry in = *run.entry;
         run.entry.reset();
         const Eigen::Quaterniond rotation(stateToPose(run.current.get()).linear());
         if (!KeyMotions(si_, env_->freeSpace()).pastFarOpening(in.region, *in.passage, run.objectLength, rotation, key))
         {
             words = "crossing " + in.passage->place + ": every configuration just past its far opening " + bd.name +
-                    " is in collision";
-            return StepGoal::Failed;
+                    " is in collision; ";
+            std::string more;  // issue 22: the next bore nearer than the object is long: straight on into it
+            const bool on = BoreChain(si_, env_->scene())
+                                .continueInto(in.region, in.passage->placeIndex, in.passage->length, *run.path,
+                                              run.current.get(), more);
+            words += (on ? "then " : "the bore chain: ") + more;
+            return on ? StepGoal::Reached : StepGoal::Failed;
         }
         if (!si_->checkMotion(run.current.get(), key))
             return StepGoal::Found;
@@ -685,7 +659,7 @@ namespace ompl_semantic
             found = alignedKey(run.target.region, run.clearance, ptc, run.current.get(), key, tries);
         else if (aligned)
         {
-            run.entry = throughHoleEntry(bd, next, *passage, run.target.region);
+            run.entry = planner_detail::throughHoleEntry(bd, next, *passage, run.target.region);
             found = alignedKey(run.entry->region, std::max(passage->clearance, 1e-5), ptc, run.current.get(), key, tries);
         }
         else

@@ -145,6 +145,16 @@ namespace ompl_semantic
             rules constrain (GTO), else of random orientation; records its tries. */
         StepGoal borderKey(const ompl::base::PlannerTerminationCondition &ptc, CandidateRun &run, std::size_t i,
                            const Step &st, ompl::base::State *key, std::string &words);
+        /** Issue 22, tried when GTO's straight motions do not reach \a key, the step's key configuration at the opening
+            of the goal hole or of a through hole entered aligned: the chain of coaxial bores before that opening
+            (BoreChain::reachThrough, keyStep to the chain's own key), \a entered and \a enteredPlace from chainEntry.
+            False when it fails; \a tried then says what failed (ChainSteps.cpp). */
+        bool chainStep(const ompl::base::PlannerTerminationCondition &ptc, CandidateRun &run, const Step &st,
+                       const InsertionRegion &entered, int enteredPlace, const ompl::base::State *key,
+                       std::string &words, std::string &tried);
+        /** The region of the hole (\a place) whose opening the key of step \a st is aligned at, when a chain of coaxial
+            through bores lies before that opening (BoreChain::before); else null. */
+        const InsertionRegion *chainEntry(const CandidateRun &run, const Step &st, int &place) const;
         /** The inner planner from the run's current state to \a goal, sampling in the place crossed (placeSampler);
             \a words say what it did or why it failed. */
         ompl::base::PlannerStatus innerStep(const ompl::base::PlannerTerminationCondition &ptc, CandidateRun &run,
@@ -171,10 +181,10 @@ namespace ompl_semantic
             body turned to the key's orientation along the centres of the place's free cells (KeyMotions::corridor).
             Every motion is checked by the space's validator. Appends the states to \a path, moves \a current to
             \a key and says how in \a report; false, with nothing appended, when none works (the inner planner then
-            takes the step). */
+            takes the step). \a viaCorridor false: the turn and the straight motions only. */
         bool keyStep(const ompl::base::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
                      ompl::base::State *current, const ompl::base::State *key, ompl::geometric::PathGeometric &path,
-                     std::string &report);
+                     std::string &report, bool viaCorridor = true);
         /** Adds \a value to the INTEGER property \a name (0 when absent). */
         void addToProperty(const std::string &name, std::size_t value);
         /** The funnel (orientation schedule and approach-axis bias) towards the query's goal region. */
