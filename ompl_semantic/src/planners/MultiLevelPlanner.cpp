@@ -428,7 +428,7 @@ namespace ompl_semantic
 
     bool MultiLevelPlanner::keyStep(const ob::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
                                     ob::State *current, const ob::State *key, og::PathGeometric &path,
-                                    std::string &report, bool viaCorridor)
+                                    std::string &report, bool full)
     {
         const ob::StateSpacePtr space = si_->getStateSpace();
         const KeyMotions motions(si_, env_->freeSpace());
@@ -463,9 +463,9 @@ namespace ompl_semantic
             prefix.push_back(turnedStart.get());
         if (turnFirst && si_->checkMotion(turnedStart.get(), key))
             return finish(prefix, how + "straight");
-        if (si_->checkMotion(current, key))
+        if ((!turnFirst || full) && si_->checkMotion(current, key))
             return finish({}, "straight");
-        if (!options_.funnel || !corridor_ || !viaCorridor)
+        if (!options_.funnel || !corridor_ || !full)
             return false;
 
         // Out of sight (a wall, a roof on the way): the body, turned, follows the centres of the place's free cells.

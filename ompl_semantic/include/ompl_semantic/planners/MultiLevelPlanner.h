@@ -181,10 +181,12 @@ namespace ompl_semantic
             body turned to the key's orientation along the centres of the place's free cells (KeyMotions::corridor).
             Every motion is checked by the space's validator. Appends the states to \a path, moves \a current to
             \a key and says how in \a report; false, with nothing appended, when none works (the inner planner then
-            takes the step). \a viaCorridor false: the turn and the straight motions only. */
+            takes the step). \a full false: when the body turns first, only the straight motion after the turn (the
+            turning motion straight to \a key, checked by conservative advancement, and the corridor are left out:
+            a chain of bores is tried before them, issue 22). */
         bool keyStep(const ompl::base::PlannerTerminationCondition &ptc, const RigidBody &object, int place,
                      ompl::base::State *current, const ompl::base::State *key, ompl::geometric::PathGeometric &path,
-                     std::string &report, bool viaCorridor = true);
+                     std::string &report, bool full = true);
         /** Adds \a value to the INTEGER property \a name (0 when absent). */
         void addToProperty(const std::string &name, std::size_t value);
         /** The funnel (orientation schedule and approach-axis bias) towards the query's goal region. */
