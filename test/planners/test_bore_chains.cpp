@@ -77,7 +77,8 @@ namespace
         const Eigen::Vector3d pointing = q.region.leadBody.normalized();
         const Eigen::Isometry3d pose = stateToPose(state);
         const Eigen::Vector3d lead = pose * q.region.leadBody;
-        const Eigen::Vector3d tail = lead - pose.linear() * pointing * (body.extentAlong(pointing) + body.extentAlong(-pointing));
+        const double length = body.extentAlong(pointing) + body.extentAlong(-pointing);
+        const Eigen::Vector3d tail = lead - pose.linear() * pointing * length;
         return {std::min(lead.z(), tail.z()), std::max(lead.z(), tail.z())};
     }
 }  // namespace

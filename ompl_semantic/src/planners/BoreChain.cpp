@@ -118,7 +118,8 @@ namespace ompl_semantic
                                  ompl::geometric::PathGeometric &path, ob::State *current, std::string &words) const
     {
         const std::vector<Bore> bores = along(entered.openingCenter, entered.into, crossed);
-        const auto next = std::find_if(bores.begin(), bores.end(), [length](const Bore &b) { return b.nearAt > length; });
+        const auto next =
+            std::find_if(bores.begin(), bores.end(), [length](const Bore &b) { return b.nearAt > length; });
         if (next == bores.end())
         {
             words = "no bore on its axis beyond the far opening (bores off its axis: the object must leave it before "

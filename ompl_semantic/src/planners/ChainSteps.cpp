@@ -35,7 +35,8 @@ namespace ompl_semantic
             return keyStep(ptc, run.object, st.place, run.current.get(), chainKey, *run.path, how);
         };
         std::string how;
-        if (BoreChain(si_, env_->scene()).reachThrough(entered, enteredPlace, key, approach, *run.path, run.current.get(), how))
+        if (BoreChain(si_, env_->scene())
+                .reachThrough(entered, enteredPlace, key, approach, *run.path, run.current.get(), how))
         {
             words = how;
             addToProperty("bore chain steps INTEGER", 1);

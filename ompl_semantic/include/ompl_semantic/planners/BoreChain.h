@@ -71,8 +71,8 @@ namespace ompl_semantic
             opening, \a current the key there) continued into the next mouth on its axis beyond its far opening: one
             straight motion to where the leading point is as far outside that mouth as it is now outside the entered
             one. False, with nothing appended, when there is no such mouth or the motion is not free. */
-        bool continueInto(const InsertionRegion &entered, int crossed, double length, ompl::geometric::PathGeometric &path,
-                          ompl::base::State *current, std::string &words) const;
+        bool continueInto(const InsertionRegion &entered, int crossed, double length,
+                          ompl::geometric::PathGeometric &path, ompl::base::State *current, std::string &words) const;
 
         /** \brief The names of \a bores' places joined by ", ". */
         std::string names(const std::vector<Bore> &bores) const;
