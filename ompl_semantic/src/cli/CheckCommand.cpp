@@ -135,6 +135,8 @@ namespace ompl_semantic::cli
             if (p.kind != Place::Kind::Hole)
                 return jp;
             jp["body"] = p.body;
+            if (p.onto)
+                jp["shaft"] = true;  // the space around shaft `body` (docs/onto.md), not a hole of it
             jp["hole"] = p.hole;
             jp["region_volume"] = p.regionVolume();
             jp["opening_direction"] = vec(p.openingDirection());
@@ -235,7 +237,9 @@ namespace ompl_semantic::cli
             for (std::size_t i = 0; i < scene.places.size(); ++i)
             {
                 const Place &p = scene.places[i];
-                std::string where = p.kind == Place::Kind::Hole ? "hole " + p.hole + " of " + p.body : kindName(p.kind);
+                std::string where = p.onto                          ? "around shaft " + p.body
+                                    : p.kind == Place::Kind::Hole ? "hole " + p.hole + " of " + p.body
+                                                                  : kindName(p.kind);
                 std::printf("  %-6s %-26s %6zu cells  %.3e m^3  complexity %s%s%s\n", p.name.c_str(), where.c_str(),
                             fs.placeCells(static_cast<int>(i)).size(), fs.placeVolume(static_cast<int>(i)),
                             complexity.describe(p).c_str(), p.shape.empty() ? "" : "  shape ", p.shape.c_str());

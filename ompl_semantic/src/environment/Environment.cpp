@@ -1,4 +1,5 @@
 #include "ompl_semantic/environment/Environment.h"
+#include "ompl_semantic/environment/OntoFit.h"
 
 #include <cmath>
 
@@ -34,7 +35,7 @@ namespace ompl_semantic
                 continue;
             for (const auto &p : scene_.places)
             {
-                if (p.kind != Place::Kind::Hole)
+                if (p.kind != Place::Kind::Hole || p.onto)  // a shaft's place: ontoClearances below
                     continue;
                 Clearance c;
                 c.body = b.name;
@@ -67,6 +68,8 @@ namespace ompl_semantic
                 clearances_.push_back(c);
             }
         }
+        for (const auto &c : ontoClearances(scene_))
+            clearances_.push_back(c);
     }
 
     const Clearance *Environment::clearance(const std::string &body, const std::string &place) const

@@ -116,10 +116,13 @@ namespace ompl_semantic::detail
             Place p;
             p.where = r.location();
             p.name = readUniqueName(r, names, "places");
-            if (r.has("hole") == r.has("region"))
-                r.fail(r.node(), "a place needs exactly one of 'hole' (the inside of a body's hole) or 'region'");
+            if (int(r.has("hole")) + int(r.has("region")) + int(r.has("shaft")) != 1)
+                r.fail(r.node(), "a place needs exactly one of 'hole' (the inside of a body's hole), 'shaft' (the "
+                                 "free space around a fixed shaft) or 'region'");
             if (r.has("hole"))
                 readHolePlace(r, scene, holes, p);
+            else if (r.has("shaft"))
+                readShaftPlace(r, scene, p);
             else
             {
                 readPlaceRegion(r, p);

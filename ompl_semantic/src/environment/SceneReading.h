@@ -50,6 +50,9 @@ namespace ompl_semantic::detail
     /** \brief `places:` (after the default place, scene.places[0]), whose holes name the bodies already read. */
     void readPlaces(MapReader &top, Scene &scene);
 
+    /** \brief `shaft: {body}`: the place is the free space around that fixed prism body, up to its tip (ShaftPlaces.cpp). */
+    void readShaftPlace(MapReader &r, const Scene &scene, Place &p);
+
     /** \brief The semantic attributes of a place: complexity, congestion, shape. */
     void readAttributes(MapReader &r, Place &p);
 }  // namespace ompl_semantic::detail

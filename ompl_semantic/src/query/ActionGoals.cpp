@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "ompl_semantic/query/GoalRegions.h"
+#include "ompl_semantic/query/OntoGoals.h"
 
 namespace ompl_semantic
 {
@@ -101,6 +102,7 @@ namespace ompl_semantic
                 kb.addFact("region_up", {dl::Value::symbol(p.name), vec(p.openingDirection())}, src + ": place " + p.name);
             }
         }
+        emitShaftPlaceFacts(env, kb);
     }
 
     void emitTaskActionFacts(const Environment &env, const ActionSpec &a, dl::KnowledgeBase &kb)
@@ -108,6 +110,8 @@ namespace ompl_semantic
         const RigidBody *object = env.scene().body(a.object);
         if (!object)
             return;  // the query constructor reports it, at the action
+        if (a.identity == "mount")
+            return emitMountFacts(env, a, kb);
         const std::string s = a.where.str();
         const Place *region = env.scene().place(a.reference);
         if (a.identity == "put" && region && region->kind == Place::Kind::Box)
@@ -141,6 +145,8 @@ namespace ompl_semantic
         }
         if (a.identity == "move" && a.target)
             return moveGoal(env, a, object);
+        if (a.identity == "mount")
+            return mountGoal(env, kb, a, goal);
         // put, or a move into a place: the box's footprint; a move keeps the object's posture and may float.
         ActionSpec asked = a;
         if (a.identity == "move")

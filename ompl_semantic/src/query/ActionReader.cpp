@@ -91,7 +91,7 @@ namespace ompl_semantic
         ActionSpec a;
         a.where = r.location();
         a.id = r.name("id", "a" + std::to_string(index + 1));
-        a.identity = r.oneOf("identity", {"insert", "extract", "put", "move"}, "");
+        a.identity = r.oneOf("identity", {"insert", "extract", "put", "move", "mount"}, "");
         a.object = r.name("object");
         // A move may go to a pose instead of a place.
         a.reference = a.identity == "move" ? r.name("reference", "") : r.name("reference");

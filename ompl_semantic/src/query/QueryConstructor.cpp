@@ -126,7 +126,7 @@ namespace ompl_semantic
                 kb.addFact("has_congestion", {sym(p.name), sym(*p.congestion)}, s);
             if (!p.shape.empty())
                 kb.addFact("has_shape", {sym(p.name), sym(p.shape)}, s);
-            if (p.kind == Place::Kind::Hole)
+            if (p.kind == Place::Kind::Hole && !p.onto)  // a shaft's place has the facts of mount (OntoGoals.h)
             {
                 kb.addFact("instance_of", {sym(p.name), sym("Hole")}, s);
                 kb.addFact("hole_of", {sym(p.name), sym(p.body)}, s);

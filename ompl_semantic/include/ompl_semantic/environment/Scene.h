@@ -94,6 +94,9 @@ namespace ompl_semantic
         double zMin = 0.0, zMax = 0.0;                             ///< extent along the region's z
         std::string body, hole;                                    ///< for a hole place
         bool throughHole = false;
+        /** \brief The free space around fixed shaft \a body (`shaft:` in the scene, docs/onto.md): a hole-like place
+            whose axis is the shaft's and whose opening is the shaft's tip (+z end), where a bore lines up to go on. */
+        bool onto = false;
         std::optional<std::string> complexity;  ///< as annotated in the scene (free, narrow)
         std::optional<std::string> congestion;
         std::string shape;

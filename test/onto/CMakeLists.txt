@@ -1,0 +1,1 @@
+ompl_semantic_add_test(onto_test_mount test_mount.cpp ompl_semantic::ompl_semantic)
