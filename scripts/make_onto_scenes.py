@@ -109,7 +109,27 @@ def gear_stack():
           "  - {id: mount_gear2, identity: mount, object: gear2, reference: shaft}\n")
 
 
+def washer_bolt():
+    r_shank, gap, length, z_base = 0.006, 0.0003, 0.035, 0.01
+    r_bore = r_shank + gap
+    start = ([0.09, 0.06, 0.12], quat_about([0.2, 0.3, 1.0], 2.0))
+    bodies = plate(z_base)
+    # The bolt stands in the plate: its head is under the plate's top, its shank stands up from it.
+    bodies += ("  - name: bolt_head\n    class: BoltHead\n    geometry: {type: prism, sides: 6, circumradius: 0.011, "
+               "length: 0.006}\n    pose: {position: [0.0, 0.0, %g]}\n" % (z_base - 0.003))
+    bodies += shaft_body("shank", "type: tipped_cylinder, radius: %g, tip_length: 0.002, segments: 32" % r_shank, length,
+                         z_base)
+    bodies += bored_block("washer", "Washer", [0.024, 0.024, 0.003],
+                          "{shape: circle, radius: %g, segments: 32}" % r_bore, start)
+    header = ["a square plate washer (24 x 24 x 3 mm, bore r %.1f mm) onto the shank r %.0f mm of a bolt standing in a "
+              "plate" % (r_bore * 1e3, r_shank * 1e3),
+              "Designed fit: radial gap %.2f mm (32-gons); roll free; the shank has a 2 mm conical tip." % (gap * 1e3)]
+    write("washer_bolt", header, bodies, "  - {name: AROUND_SHANK, shaft: {body: shank}}\n",
+          "  - {id: mount_washer, identity: mount, object: washer, reference: shank}\n")
+
+
 if __name__ == "__main__":
+    washer_bolt()
     gear_shaft()
     bushing_hex()
     gear_stack()

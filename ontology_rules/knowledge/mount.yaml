@@ -89,6 +89,3 @@ constraints:
     message: "mount {?o}: shaft {?p} rejected: no free length above what it stands on ({?o} touches something {?t} m below the tip)"
     deny: "action_identity(?a, mount), manipulated_object(?a, ?o), not has_goal_place(?a), rejected_shaft(?a, ?p, no_free_length), shaft_travel(?a, ?p, ?t)"
 
-queries:
-  - goal_place(?action, ?place)
-  - mount_roll(?action, ?place, ?order)

@@ -10,6 +10,7 @@
 
 #include "Commands.h"
 #include "ompl_semantic/environment/YamlReader.h"
+#include "ompl_semantic/query/OntoGoals.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 
 namespace ompl_semantic::cli
@@ -90,12 +91,17 @@ namespace ompl_semantic::cli
             for (const auto &k : in.knowledgeFiles)
                 kb.loadFile(k);
             for (const auto &e : in.envs)
+            {
                 emitSceneFacts(*e, kb);
+                emitShaftPlaceFacts(*e, kb);  // only scenes with shaft places have any
+            }
             for (std::size_t i = 0; i < in.experiments.size(); ++i)
                 for (const auto &a : in.experiments[i].actions)
                 {
                     emitActionFacts(a, kb);
                     emitTopologicalCosts(*in.envs[in.experimentEnv[i]], a, kb);
+                    if (a.identity == "mount" && in.envs[in.experimentEnv[i]]->scene().body(a.object))
+                        emitMountFacts(*in.envs[in.experimentEnv[i]], a, kb);
                 }
             try
             {
