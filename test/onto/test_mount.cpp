@@ -251,8 +251,17 @@ TEST(MountPlan, GtoPutsTheGearOntoTheShaftAlongAReValidatedPath)
     EXPECT_LT(offAxis(end * (bore.frame * Eigen::Vector3d(0, 0, bore.floor)), Eigen::Vector3d(0, 0, 0.07),
                       Eigen::Vector3d::UnitZ()), 2e-4);
     EXPECT_LT(lowest(gear, end) - 0.01, 1e-3) << "seated on the plate";
-    bool straight = false;
-    for (const auto &step : r.steps)
-        straight = straight || step.find("straight insertion into AROUND_SHAFT") != std::string::npos;
-    EXPECT_TRUE(straight) << "from the key configuration above the tip, straight down the shaft";
+    ASSERT_EQ(r.steps.size(), 2u);
+    EXPECT_NE(r.steps[0].find("key configuration at border B_P1_AROUND_SHAFT"), std::string::npos)
+        << "aligned at the opening border above the tip: " << r.steps[0];
+    EXPECT_NE(r.steps[1].find("straight insertion into AROUND_SHAFT"), std::string::npos)
+        << "from the key configuration, straight down the shaft: " << r.steps[1];
+    // The key configuration: the bore's floor on the axis, just above the tip, the bore's axis along the shaft's.
+    ASSERT_GE(r.path.size(), 3u);
+    const Eigen::Isometry3d &key = r.path[r.path.size() - 2];
+    const Eigen::Vector3d lead = key * (bore.frame * Eigen::Vector3d(0, 0, bore.floor));
+    EXPECT_LT(offAxis(lead, Eigen::Vector3d(0, 0, 0.07), Eigen::Vector3d::UnitZ()), 2e-4);
+    EXPECT_GT(lead.z(), 0.07);
+    EXPECT_LT(lead.z(), 0.07 + 0.01);
+    EXPECT_GT((key.linear() * bore.frame.linear().col(2)).z(), 1.0 - 1e-3);
 }
