@@ -12,6 +12,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "Commands.h"
+#include "ompl_semantic/query/ActionWords.h"
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
 #include "ompl_semantic/planners/PlannerRegistry.h"
 #include "ompl_semantic/query/QueryConstructor.h"
@@ -186,9 +187,9 @@ namespace ompl_semantic::cli
         void printText(const ActionSpec &action, const PlanSettings &run, const PathPlanningQuery &query,
                        const MultiLevelPlanner &planner, const PlanOutcome &outcome, const Phases &phases)
         {
-            std::printf("action %s: %s %s into %s, goal place %s, strategy %s (inner %s), seed %u\n", action.id.c_str(),
-                        action.identity.c_str(), action.object.c_str(), action.reference.c_str(), query.goalPlace.c_str(),
-                        run.strategy.c_str(), run.inner.c_str(), run.seed);
+            std::printf("action %s: %s, goal place %s, strategy %s (inner %s), seed %u\n", action.id.c_str(),
+                        describeAction(action.identity, action.object, action.reference).c_str(),
+                        query.goalPlace.c_str(), run.strategy.c_str(), run.inner.c_str(), run.seed);
             for (const auto &c : query.constraints)
                 std::printf("  constraint %s on %s: [%.3f, %.3f, %.3f]\n", c.relation.c_str(), c.element.c_str(),
                             c.worldVector.x(), c.worldVector.y(), c.worldVector.z());

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "CampaignLog.h"
+#include "ompl_semantic/query/ActionWords.h"
 #include "ompl_semantic/experiments/Statistics.h"
 
 namespace ompl_semantic::campaign
@@ -137,8 +138,9 @@ namespace ompl_semantic::campaign
             oracle = readJson(ctx.dir / "oracle" / (id + ".json"));
         const std::vector<PlannerRuns> rows = readActionRuns(ctx, id, parts);
         std::ostringstream body;
-        body << "\n## " << id << ": " << action.at("identity").get<std::string>() << " "
-             << action.at("object").get<std::string>() << " into " << action.at("reference").get<std::string>();
+        body << "\n## " << id << ": "
+             << describeAction(action.at("identity").get<std::string>(), action.at("object").get<std::string>(),
+                               action.at("reference").get<std::string>());
         if (rows.empty())
         {
             parts.body += body.str() + "\n\nNo finished runs.\n";

@@ -2,6 +2,7 @@
 #include <set>
 
 #include "ompl_semantic/environment/YamlReader.h"
+#include "ompl_semantic/query/ActionWords.h"
 #include "ompl_semantic/query/Experiment.h"
 
 namespace ompl_semantic
@@ -119,5 +120,16 @@ namespace ompl_semantic
         }
         r.finish();
         return a;
+    }
+
+    std::string describeAction(const std::string &identity, const std::string &object, const std::string &reference)
+    {
+        if (identity == "extract")
+            return "extract " + object + " from " + reference;
+        if (identity == "move")
+            return "move " + object + " to " + (reference.empty() ? std::string("its goal pose") : reference);
+        if (identity == "mount")
+            return "mount " + object + " onto " + reference;
+        return identity + " " + object + " into " + reference;
     }
 }  // namespace ompl_semantic

@@ -5,6 +5,7 @@
 #include <ompl/geometric/PathSimplifier.h>
 
 #include "ompl_semantic/planners/MultiLevelPlanner.h"
+#include "ompl_semantic/query/ActionWords.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 
 namespace ompl_semantic
@@ -61,8 +62,8 @@ namespace ompl_semantic
     {
         ompl::geometric::SimpleSetup::print(out);
         const PathPlanningQuery &q = *query_;
-        out << "Semantic query of action '" << q.action.id << "': " << q.action.identity << " " << q.object
-            << " into " << q.action.reference << "\n";
+        out << "Semantic query of action '" << q.action.id << "': " << describeAction(q.action.identity, q.object, q.action.reference)
+            << "\n";
         out << "  goal place " << q.goalPlace << ", clearance " << q.clearance << " m\n";
         for (const auto &c : q.constraints)
             out << "  constraint " << c.relation << " on " << c.element << ": R * [" << c.bodyVector.transpose()
