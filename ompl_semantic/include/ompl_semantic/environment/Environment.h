@@ -69,8 +69,8 @@ namespace ompl_semantic
 
         /** \brief This environment with body \a body at \a pose (the scene as a task changes it): the bodies' FCL
             geometry is shared, the collision worlds made again, the free space classified again only in the octree
-            cells that the body's old and new boxes meet, the clearances measured again only in the holes those boxes
-            meet. A body that owns places (a block with holes) makes everything be built again. The result equals
+            cells that meet the body at its old or new pose (FreeSpace's update constructor), the clearances measured
+            again only in the holes the body's old and new boxes meet. A body that owns places (a block with holes) makes everything be built again. The result equals
             Environment(scene with the body moved) (test/tasks). \throws InputError if there is no such body. */
         std::unique_ptr<Environment> withBodyAt(const std::string &body, const Eigen::Isometry3d &pose,
                                                 SceneUpdate *update = nullptr) const;
