@@ -372,3 +372,31 @@ TEST_F(Resumable, TwoShardsMergedEqualTheUnshardedCampaign)
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_TRUE(std::regex_search(r.output, std::regex("--shard takes I/N with 1 <= I <= N"))) << r.output;
 }
+
+TEST(Bench, DamagedRecordsAreNamedWithTheirLocationAndResumeExitsTwo)
+{
+    // A record that is valid JSON of the wrong shape, or not JSON at all: `bench --resume` names the file, where it
+    // goes wrong and what is wrong, and exits 2, instead of a bare library message.
+    const std::string file = write("damaged.yaml", campaign("    - {strategy: GTO}\n"));
+    const std::string out = (scratch() / "bench_damaged").string();
+    fs::remove_all(out);
+    const CliRun first = cli("bench " + file + " --runs 1 --out " + out + " --quiet");
+    ASSERT_EQ(first.status, 0) << first.output;
+    const std::string record = out + "/runs/insert_o4/GTO/0.json";
+    ASSERT_TRUE(fs::exists(record));
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"{}", ":1:1: not a campaign record: it has no 'logged_name'"},
+        {"[]", ":1:1: not a campaign record: a record is a JSON object, this is array"},
+        {"null", ":1:1: not a campaign record: a record is a JSON object, this is null"},
+        {"{\"logged_name\": 5, \"properties\": {}, \"common\": {}}", ":1:1: not a campaign record: 'logged_name' must be a string"},
+        {"{\"logged_name\": \"GTO\", \"properties\": {\"time REAL\": 1}, \"common\": {}}",
+         ":1:1: not a campaign record: 'properties' must be an object of strings"},
+        {"{\"logged_name\": \"GTO\",\n \"properties\": {", ":2:17: not valid JSON"}};
+    for (const auto &[text, expected] : cases)
+    {
+        std::ofstream(record, std::ios::trunc) << text;
+        const CliRun r = cli("bench " + file + " --runs 1 --out " + out + " --resume --quiet");
+        EXPECT_EQ(r.status, 2) << text << "\n" << r.output;
+        EXPECT_NE(r.output.find(record + expected), std::string::npos) << text << "\n" << r.output;
+    }
+}

@@ -58,9 +58,10 @@ namespace ompl_semantic
                     continue;
                 const fs::path target = out / fs::relative(e.path(), dir);
                 const std::string text = campaign::readText(e.path());
+                const json b = campaign::readRunRecord(e.path());  // a damaged record is named before it is copied
                 if (fs::exists(target))
                 {
-                    const json a = campaign::readJson(target), b = json::parse(text);
+                    const json a = campaign::readRunRecord(target);
                     if (a.value("seed", 0u) != b.value("seed", 0u))
                         throw InputError({e.path().string()},
                                          "disagrees with " + target.string() + " on the seed of the run");

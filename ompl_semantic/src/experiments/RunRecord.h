@@ -18,8 +18,14 @@ namespace ompl_semantic::campaign
 {
     using json = nlohmann::json;
 
-    /** \brief A JSON file of a campaign directory. \throws InputError naming the file if it is not JSON. */
+    /** \brief A JSON file of a campaign directory. \throws InputError at the file, line and column where it stops
+        being JSON. */
     json readJson(const std::filesystem::path &file);
+
+    /** \brief The record of one run. \throws InputError naming the file and what is wrong if it is not JSON or not
+        a run record: an object with a string 'logged_name', 'properties' and 'common' of strings, and every other
+        key the report reads of its type. */
+    json readRunRecord(const std::filesystem::path &file);
 
     /** \brief Where the record of one run lives. */
     std::filesystem::path recordPath(const std::filesystem::path &dir, const std::string &action,
