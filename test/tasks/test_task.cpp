@@ -144,3 +144,34 @@ TEST(Task, TheCommandWritesTheCombinedPathAndTheReport)
     std::getline(combined, header);
     EXPECT_EQ(header.rfind("# move_bar bar ", 0), 0u) << header;
 }
+
+TEST(Task, OnMeshesMadeByOthersTheBoardIsFilledAndAPegTakenOutAndPutBack)
+{
+    // The AGH insertion board (../shared/external, holes detected and pegs inferred from the meshes): four
+    // insertions, the first peg extracted along its hole's axis, then inserted again into the hole it left.
+    tasks::TaskPlanner planner(tasks::loadTask(source("config/tasks/agh_board_fill.yaml")));
+    const tasks::TaskOutcome out = planner.run();
+    ASSERT_TRUE(out.solved) << (out.steps.empty() ? "" : out.steps.back().outcome.failure);
+    ASSERT_EQ(out.steps.size(), 6u);
+    EXPECT_EQ(out.steps[4].outcome.identity, "extract");
+    EXPECT_EQ(out.steps[5].outcome.goalPlace, out.steps[0].outcome.goalPlace) << "peg4 goes back into the hole it left";
+    for (const char *peg : {"peg4", "peg6", "peg8", "peg12"})
+    {
+        bool in = false;
+        for (const auto &o : holeOccupants(out.finalEnvironment->scene()))
+            in = in || o.body == peg;
+        EXPECT_TRUE(in) << peg << " ends in a hole";
+    }
+}
+
+TEST(Task, EveryShippedTaskFileLoads)
+{
+    std::size_t files = 0;
+    for (const auto &e : std::filesystem::directory_iterator(source("config/tasks")))
+        if (e.path().extension() == ".yaml")
+        {
+            EXPECT_NO_THROW(tasks::loadTask(e.path().string())) << e.path();
+            ++files;
+        }
+    EXPECT_GE(files, 10u);
+}
