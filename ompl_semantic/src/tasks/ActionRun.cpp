@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -174,7 +175,11 @@ namespace ompl_semantic::tasks
         if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
         {
             out.status = "not solved (" + status.asString() + ")";
-            out.failure = out.steps.empty() ? status.asString() : out.steps.back();
+            // A stock planner reports no steps: say what its status means for the task.
+            char limit[64];
+            std::snprintf(limit, sizeof limit, "%g", settings.time);
+            out.failure = out.steps.empty() ? "no exact solution in " + std::string(limit) + " s (" + status.asString() + ")"
+                                            : out.steps.back();
             return out;
         }
         recordPath(*env, action, *std::static_pointer_cast<ompl::geometric::PathGeometric>(query->getSolutionPath()), out);
