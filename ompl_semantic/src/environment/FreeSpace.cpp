@@ -137,7 +137,6 @@ namespace ompl_semantic
         /** Counts the leaf \a box in the part of reclassified of the moved pose nearest to it. */
         void markChanged(const Eigen::AlignedBox3d &box)
         {
-            reclassified.resize(changed.size());
             std::size_t nearest = 0;
             double best = std::numeric_limits<double>::infinity();
             for (std::size_t i = 0; i < changed.size(); ++i)
@@ -369,6 +368,7 @@ namespace ompl_semantic
                 c.bounds = Eigen::AlignedBox3d(aabb.min_, aabb.max_);
                 impl_->changed.push_back(std::move(c));
             }
+        impl_->reclassified.resize(impl_->changed.size());
         cells_.reserve(previous.cells_.size() + previous.cells_.size() / 8);
         impl_->previousLeaves = std::make_unique<detail::LeafIndex>(previous.cells_, scene.workspace, maxDepth_);
         build(std::move(bodies));

@@ -69,9 +69,8 @@ namespace ompl_semantic::tasks
             {
                 last[s.outcome.action] = &s.outcome;
                 updates += s.outcome.solved ? s.update.seconds : 0.0;
-            }
-            for (const auto &s : out.steps)
                 solve += s.outcome.solveTime;
+            }
             f.solve.push_back(out.solved ? solve : std::max(solve, time * static_cast<double>(spec.experiment.actions.size())));
             if (!out.steps.empty())
                 f.updatePerAction.push_back(updates / static_cast<double>(out.steps.size()));
@@ -167,11 +166,12 @@ namespace ompl_semantic::tasks
             fs::create_directories(dir);
             for (unsigned r = 0; r < runs && !outcome.interrupted; ++r)
             {
-                TaskSpec spec = task;
+                const PlanSettings settings = entrySettings(p, task, time);
+                TaskSpec spec = task;  // the report names the seed, strategy and planner the run used
                 spec.experiment.seed = c.seed + r;
-                spec.experiment.strategy = p.strategy.empty() ? "none" : p.strategy;
-                spec.experiment.planner = p.planner.empty() ? task.experiment.planner : p.planner;
-                const TaskOutcome out = TaskPlanner(spec, entrySettings(p, task, time)).run();
+                spec.experiment.strategy = settings.strategy;
+                spec.experiment.planner = settings.planner;
+                const TaskOutcome out = TaskPlanner(spec, settings).run();
                 outcome.interrupted = stopRequested();
                 if (outcome.interrupted)
                     break;  // the cut run is not kept
