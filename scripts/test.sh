@@ -33,6 +33,9 @@ fi
 if [ "${HARDENING:-1}" != 0 ] && [ "${FUZZ:-1}" != 0 ]; then
     begin "fuzz build and runs"
     # The sanitizer build has the fuzz targets already (scripts/sanitize.sh); without it, fuzz.sh builds its own.
+    # A fixed seed (FUZZ_SEED, default 1): CI mutates the same way on every run, so that a change is not
+    # refused for a bug that chance found elsewhere; random runs are for scripts/fuzz.sh (docs/hardening.md).
+    export FUZZ_ARGS="-seed=${FUZZ_SEED:-1} ${FUZZ_ARGS:-}"
     if [ "${SANITIZE:-1}" != 0 ] && [ -x "$ROOT/build-asan/bin/fuzz_rules" ]; then
         FUZZ_BUILD_DIR="$ROOT/build-asan" FUZZ_BUILD=0 FUZZ_SECONDS="${FUZZ_SECONDS:-45}" bash "$ROOT/scripts/fuzz.sh"
     else

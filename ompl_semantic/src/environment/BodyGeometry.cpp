@@ -157,8 +157,25 @@ namespace ompl_semantic::detail
             {
                 throw InputError(locationOf(r.file(), fn), r.what() + ": " + e.what());
             }
+            Eigen::Vector3d far = Eigen::Vector3d::Zero();
+            for (const Eigen::Vector3d &v : b.mesh.vertices)
+                far = far.cwiseMax(v.cwiseAbs());
+            checkMagnitude(r, r.has("scale") ? r.required("scale") : fn, "the mesh, scaled by 'scale',", far);
         }
     }  // namespace
+
+    void checkMagnitude(const MapReader &r, const YAML::Node &node, const std::string &what, const Eigen::Vector3d &v)
+    {
+        if (v.cwiseAbs().maxCoeff() <= kLargestLength)
+            return;
+        Eigen::Index axis = 0;
+        const double reach = v.cwiseAbs().maxCoeff(&axis);
+        std::ostringstream got;
+        got << reach;
+        const bool list = node.IsSequence() && node.size() == 3;
+        r.fail(list ? node[static_cast<std::size_t>(axis)] : node, what + " reaches " + got.str() + " m; lengths are in metres and at most 1e4 (scale "
+                     "millimetre meshes with 'scale: 0.001')");
+    }
 
     double feature(MapReader &r, const std::string &key)
     {
@@ -169,6 +186,7 @@ namespace ompl_semantic::detail
             got << v;
             r.fail(r.required(key), "'" + key + "' must be at least 1e-6 m, got " + got.str() + " (lengths are in metres)");
         }
+        checkMagnitude(r, r.required(key), "'" + key + "'", Eigen::Vector3d(v, 0.0, 0.0));
         return v;
     }
 
@@ -178,6 +196,7 @@ namespace ompl_semantic::detail
         Eigen::Vector3d s = toVec3(r.file(), n, r.what() + ": 'size'");
         if (!(s.minCoeff() > 0.0))
             r.fail(n, "'size' must be positive in every axis");
+        checkMagnitude(r, n, "'size'", s);
         return s;
     }
 

@@ -7,6 +7,21 @@
 
 namespace ompl_semantic
 {
+    namespace
+    {
+        /** The welding grid's cell of coordinate \a x. Clamped to +-2^52 cells (and NaN to cell 0), so that a
+            far or broken vertex never overflows the integer key; such vertices share a cell and are still
+            compared by their distance. */
+        long long gridKey(double x, double cell)
+        {
+            constexpr double limit = 4503599627370496.0;  // 2^52
+            const double k = std::floor(x / cell);
+            if (!(k == k))
+                return 0;
+            return static_cast<long long>(std::clamp(k, -limit, limit));
+        }
+    }  // namespace
+
     double TriangleMesh::volume() const
     {
         double v = 0.0;
@@ -93,9 +108,7 @@ namespace ompl_semantic
         for (std::size_t i = 0; i < vertices.size(); ++i)
         {
             const Eigen::Vector3d &v = vertices[i];
-            std::array<long long, 3> key{static_cast<long long>(std::floor(v.x() / cell)),
-                                         static_cast<long long>(std::floor(v.y() / cell)),
-                                         static_cast<long long>(std::floor(v.z() / cell))};
+            const std::array<long long, 3> key{gridKey(v.x(), cell), gridKey(v.y(), cell), gridKey(v.z(), cell)};
             int found = -1;
             for (long long dx = -1; dx <= 1 && found < 0; ++dx)
                 for (long long dy = -1; dy <= 1 && found < 0; ++dy)
@@ -154,7 +167,7 @@ namespace ompl_semantic
                 std::size_t total = 1;
                 for (int a = 0; a < 3; ++a)
                 {
-                    dims_[a] = std::clamp(static_cast<long>(std::ceil(size[a] / cell_)), 1L, 1024L);
+                    dims_[a] = static_cast<long>(std::clamp(std::ceil(size[a] / cell_), 1.0, 1024.0));
                     total *= static_cast<std::size_t>(dims_[a]);
                 }
                 std::vector<std::size_t> cellOf(vertices.size());

@@ -38,7 +38,7 @@ namespace ompl_semantic::detail
         std::size_t total = 1;
         for (int a = 0; a < 3; ++a)
         {
-            dims_[a] = std::clamp(static_cast<long>(std::ceil(size[a] / std::max(cell, 1e-12))), 1L, 256L);
+            dims_[a] = static_cast<long>(std::clamp(std::ceil(size[a] / std::max(cell, 1e-12)), 1.0, 256.0));
             cell_[a] = size[a] / static_cast<double>(dims_[a]);
             total *= static_cast<std::size_t>(dims_[a]);
         }
@@ -83,7 +83,8 @@ namespace ompl_semantic::detail
     {
         std::array<long, 3> k{};
         for (int a = 0; a < 3; ++a)
-            k[a] = std::clamp(static_cast<long>(std::floor((p[a] - box_.min()[a]) / cell_[a])), 0L, dims_[a] - 1);
+            k[a] = static_cast<long>(
+                std::clamp(std::floor((p[a] - box_.min()[a]) / cell_[a]), 0.0, static_cast<double>(dims_[a] - 1)));
         return k;
     }
 

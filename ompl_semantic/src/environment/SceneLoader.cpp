@@ -44,6 +44,8 @@ namespace ompl_semantic
             const Eigen::Vector3d lo = ws.vec3("min"), hi = ws.vec3("max");
             if (!((hi - lo).minCoeff() > 0.0))
                 ws.fail(ws.node(), "'max' must exceed 'min' in every axis");
+            detail::checkMagnitude(ws, ws.required("min"), "'min'", lo);
+            detail::checkMagnitude(ws, ws.required("max"), "'max'", hi);
             ws.finish();
             return Eigen::AlignedBox3d(lo, hi);
         }
@@ -220,6 +222,8 @@ namespace ompl_semantic
         MapReader r(file, node, what + ": pose");
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.translation() = r.vec3("position", Eigen::Vector3d::Zero());
+        if (r.has("position"))
+            checkMagnitude(r, r.required("position"), "'position'", pose.translation());
         if (r.has("orientation"))
             pose.linear() = toQuaternion(file, r.required("orientation"), what + ": orientation").toRotationMatrix();
         r.finish();

@@ -14,11 +14,20 @@
 
 namespace ompl_semantic::detail
 {
-    /** \brief A length that a solid is built from: positive and at least 1e-6 m (below that the welding
-        tolerance cannot resolve it); the error points at the key's value. */
+    /** \brief The largest length or coordinate a scene may give, in metres (10 km). A larger one is a unit
+        mistake, and past it the octree and the mesh welding lose the precision they work at. */
+    constexpr double kLargestLength = 1e4;
+
+    /** \brief Throws InputError at \a node when a coordinate of \a v exceeds kLargestLength in magnitude;
+        \a what names the value in the message ("'size'"). */
+    void checkMagnitude(const MapReader &r, const YAML::Node &node, const std::string &what, const Eigen::Vector3d &v);
+
+    /** \brief A length that a solid is built from: at least 1e-6 m (below that the welding tolerance cannot
+        resolve it) and at most kLargestLength; the error points at the key's value. */
     double feature(MapReader &r, const std::string &key);
 
-    /** \brief `size: [x, y, z]` of a box, a block or a box region: positive in every axis. */
+    /** \brief `size: [x, y, z]` of a box, a block or a box region: positive and at most kLargestLength in
+        every axis. */
     Eigen::Vector3d readSize(MapReader &r);
 
     /** \brief A cross-section (`shape: circle | regular | rectangle | polygon` and its sizes); \a what names the

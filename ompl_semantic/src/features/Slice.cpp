@@ -22,8 +22,10 @@ namespace ompl_semantic
                 }
                 int id(const Eigen::Vector2d &p)
                 {
-                    const long long kx = static_cast<long long>(std::floor(p.x() / cell_));
-                    const long long ky = static_cast<long long>(std::floor(p.y() / cell_));
+                    // Clamped in double first: a far point must not overflow the integer key.
+                    constexpr double limit = 4503599627370496.0;  // 2^52
+                    const long long kx = static_cast<long long>(std::clamp(std::floor(p.x() / cell_), -limit, limit));
+                    const long long ky = static_cast<long long>(std::clamp(std::floor(p.y() / cell_), -limit, limit));
                     for (long long dx = -1; dx <= 1; ++dx)
                         for (long long dy = -1; dy <= 1; ++dy)
                         {
