@@ -4,3 +4,12 @@ ompl_semantic_add_test(tasks_test_task test_task.cpp ompl_semantic::ompl_semanti
 target_compile_definitions(tasks_test_task PRIVATE OMPL_SEMANTIC_CLI="$<TARGET_FILE:ompl-semantic>")
 add_dependencies(tasks_test_task ompl-semantic)
 ompl_semantic_add_test(tasks_test_task_campaign test_task_campaign.cpp ompl_semantic::ompl_semantic)
+
+if(OMPL_SEMANTIC_BUILD_BENCHMARKS)
+    find_package(benchmark QUIET)
+    if(benchmark_FOUND)
+        add_executable(bench_scene_update bench_scene_update.cpp)
+        target_link_libraries(bench_scene_update PRIVATE ompl_semantic::ompl_semantic benchmark::benchmark)
+        target_compile_definitions(bench_scene_update PRIVATE OMPL_SEMANTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    endif()
+endif()

@@ -14,6 +14,7 @@
 
 #include "BorderSearch.h"
 #include "LeafIndex.h"
+#include "MovedBodies.h"
 #include "SharedFaces.h"
 #include "PlaceGrid.h"
 #include "ompl_semantic/environment/CollisionWorld.h"
@@ -84,6 +85,16 @@ namespace ompl_semantic
         }
     }  // namespace
 
+    namespace
+    {
+        /** How far a cell is grown before it is tested against a body: far above FCL's GJK tolerance (1e-6), so
+            that a triangle farther than this from a cell cannot be found touching it. */
+        double cellMargin(const Scene &scene)
+        {
+            return 1e-4 * scene.workspace.sizes().maxCoeff() + 1e-6;
+        }
+    }  // namespace
+
     struct FreeSpace::Impl
     {
         std::vector<std::shared_ptr<CollisionBody>> bodies;
@@ -121,16 +132,9 @@ namespace ompl_semantic
             the moved bodies at their two poses, and how many leaves were taken over. */
         const FreeSpace *previous = nullptr;
         std::unique_ptr<detail::LeafIndex> previousLeaves;
-        /** A moved body at one of its two poses, with its FCL object and world box there. */
-        struct ChangedPose
-        {
-            std::shared_ptr<const CollisionBody> body;
-            std::unique_ptr<fcl::CollisionObjectd> object;
-            Eigen::AlignedBox3d bounds;
-        };
-        std::vector<ChangedPose> changed;
+        std::unique_ptr<detail::MovedBodies> moved;
         std::size_t reused = 0;
-        /** Per moved pose (as in changed), the leaves classified anew or cut from a previous leaf nearest to it:
+        /** Per moved pose (in the order of MovedBodies), the leaves classified anew or cut from a previous leaf nearest to it:
             where faces between cells may differ from the previous ones. */
         std::vector<Eigen::AlignedBox3d> reclassified;
 
@@ -139,8 +143,8 @@ namespace ompl_semantic
         {
             std::size_t nearest = 0;
             double best = std::numeric_limits<double>::infinity();
-            for (std::size_t i = 0; i < changed.size(); ++i)
-                if (const double d = changed[i].bounds.squaredExteriorDistance(box.center()); d < best)
+            for (std::size_t i = 0; i < moved->size(); ++i)
+                if (const double d = moved->bounds(i).squaredExteriorDistance(box.center()); d < best)
                 {
                     best = d;
                     nearest = i;
@@ -177,36 +181,6 @@ namespace ompl_semantic
         }
 
         std::vector<detail::SharedFace> sharedFaces;  ///< between free cells of two region places, in rank order
-
-        /** True if FCL finds the box \a box touching the surface of the moved body \a c. */
-        static bool touches(const ChangedPose &c, const Eigen::AlignedBox3d &box)
-        {
-            const Eigen::Vector3d size = box.sizes();
-            fcl::CollisionObjectd cell(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()),
-                                       Eigen::Matrix3d::Identity(), box.center());
-            cell.computeAABB();
-            fcl::CollisionRequestd request;
-            fcl::CollisionResultd result;
-            fcl::collide(c.object.get(), &cell, request, result);  // the body first, as cellState asks
-            return result.isCollision();
-        }
-
-        /** True if the cell \a box, grown by the margin, meets a moved body at its old or new pose: its surface or
-            its solid holding the centre. Only such a cell can be classified differently than before; the others
-            keep their leaves. (Not "the cell touches the body's new surface, so it is Mixed": FCL may answer a
-            face flush with a cell's differently for the body's whole model and for the part of it near the cell
-            that cellState asks, so the cell is classified as a fresh build would.) */
-        bool meetsChange(const Eigen::AlignedBox3d &box) const
-        {
-            Eigen::AlignedBox3d grown = box;
-            grown.min().array() -= margin;
-            grown.max().array() += margin;
-            for (const auto &c : changed)
-                if (grown.intersects(c.bounds) &&
-                    (touches(c, grown) || c.body->inside->contains(c.body->inversePose * grown.center())))
-                    return true;
-            return false;
-        }
 
         /** The leaves of node \a box as the previous free space had them: its own leaf, an ancestor's state (the
             node was not split then, and nothing near it changed), or its children's. */
@@ -253,13 +227,17 @@ namespace ompl_semantic
 
         /** Classifies the cell \a box of \a fs at \a depth (the recursion of FreeSpace::subdivide): a leaf, or
             split into eight. */
-        void classify(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby);
+        void classify(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby,
+                      detail::MovedBodies::Near movedNear);
         /** Mixed if the cell meets a body's surface, else occupied if a body's solid holds its centre, else free. */
         Cell::State cellState(const Eigen::AlignedBox3d &box, const std::vector<Near> &nearby) const;
         /** True if a free cell labelled \a place reaches into another place (a corner, or a place's box, in it). */
         bool straddlesPlaces(const FreeSpace &fs, const Eigen::AlignedBox3d &box, int place) const;
-        /** Classifies the eight children of the cell \a box, each against the bodies near it. */
-        void classifyChildren(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby);
+        /** Classifies the eight children of the cell \a box, each against the bodies near it; in an update, takes
+            over the previous leaves of a child that meets no moved body (\a movedNear: their triangles near the
+            cell). */
+        void classifyChildren(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby,
+                              const detail::MovedBodies::Near &movedNear);
 
         /** An FCL object over the given triangles of body \a b, in the body's frame and pose. Its leaf bounding
             volumes are those of the body's own model (each fitted to one triangle), so a cell meets it exactly
@@ -329,8 +307,7 @@ namespace ompl_semantic
             impl_->triangleBoxes.push_back(impl_->worldTriangleBoxes(impl_->triangleBoxes.size(), *cb));
         }
         impl_->remap.resize(bodies.size());
-        // Far above FCL's GJK tolerance (1e-6): a triangle farther than this from a cell cannot be found touching it.
-        impl_->margin = 1e-4 * scene.workspace.sizes().maxCoeff() + 1e-6;
+        impl_->margin = cellMargin(scene);
         impl_->places = std::make_unique<detail::PlaceGrid>(scene.places, scene.workspace);
         subdivide(scene.workspace, 0);
         impl_->placeCells.resize(scene.places.size());
@@ -356,24 +333,20 @@ namespace ompl_semantic
       : scene_(scene), maxDepth_(previous.maxDepth_), impl_(std::make_shared<Impl>())
     {
         impl_->previous = &previous;
+        std::vector<std::shared_ptr<const CollisionBody>> poses;
         for (const auto &m : moved)
-            for (const auto &body : {m.before, m.after})
-            {
-                Impl::ChangedPose c;
-                c.body = body;
-                c.object = std::make_unique<fcl::CollisionObjectd>(body->geometry, body->pose.linear(),
-                                                                   body->pose.translation());
-                c.object->computeAABB();
-                const fcl::AABBd &aabb = c.object->getAABB();
-                c.bounds = Eigen::AlignedBox3d(aabb.min_, aabb.max_);
-                impl_->changed.push_back(std::move(c));
-            }
-        impl_->reclassified.resize(impl_->changed.size());
+        {
+            poses.push_back(m.before);
+            poses.push_back(m.after);
+        }
+        impl_->moved = std::make_unique<detail::MovedBodies>(std::move(poses), cellMargin(scene));
+        impl_->reclassified.resize(impl_->moved->size());
         cells_.reserve(previous.cells_.size() + previous.cells_.size() / 8);
         impl_->previousLeaves = std::make_unique<detail::LeafIndex>(previous.cells_, scene.workspace, maxDepth_);
         build(std::move(bodies));
         impl_->previous = nullptr;
         impl_->previousLeaves.reset();
+        impl_->moved.reset();
     }
 
     std::size_t FreeSpace::reusedCells() const
@@ -430,7 +403,11 @@ namespace ompl_semantic
             for (std::size_t t = 0; t < all[b].triangles.size(); ++t)
                 all[b].triangles[t] = static_cast<int>(t);
         }
-        impl_->classify(*this, box, depth, impl_->near(all, box));
+        detail::MovedBodies::Near movedNear;
+        if (impl_->moved && !impl_->moved->meets(box, impl_->moved->all(), movedNear))
+            impl_->reuse(*this, box, depth);
+        else
+            impl_->classify(*this, box, depth, impl_->near(all, box), std::move(movedNear));
     }
 
     Cell::State FreeSpace::Impl::cellState(const Eigen::AlignedBox3d &box, const std::vector<Near> &nearby) const
@@ -481,13 +458,9 @@ namespace ompl_semantic
         return false;
     }
 
-    void FreeSpace::Impl::classify(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby)
+    void FreeSpace::Impl::classify(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby,
+                                   detail::MovedBodies::Near movedNear)
     {
-        if (previous && !meetsChange(box))
-        {
-            reuse(fs, box, depth);
-            return;
-        }
         const Cell::State state = cellState(box, nearby);
         bool split = depth < fs.maxDepth_ && state == Cell::State::Mixed;
         int place = -1;
@@ -499,7 +472,7 @@ namespace ompl_semantic
         }
         if (split)
         {
-            classifyChildren(fs, box, depth, std::move(nearby));
+            classifyChildren(fs, box, depth, std::move(nearby), movedNear);
             return;
         }
         Cell c;
@@ -512,7 +485,8 @@ namespace ompl_semantic
             markChanged(box);
     }
 
-    void FreeSpace::Impl::classifyChildren(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby)
+    void FreeSpace::Impl::classifyChildren(FreeSpace &fs, const Eigen::AlignedBox3d &box, int depth, std::vector<Near> nearby,
+                                           const detail::MovedBodies::Near &movedNear)
     {
         // A model over the triangles near this cell, for its children, once it has an eighth of those of the
         // model they would otherwise use (building one costs more than a few tests against a larger one).
@@ -526,10 +500,11 @@ namespace ompl_semantic
         for (int k = 0; k < 8; ++k)
         {
             const Eigen::AlignedBox3d child = childBox(box, k);
-            if (previous && !meetsChange(child))
+            detail::MovedBodies::Near childNear;
+            if (moved && !moved->meets(child, movedNear, childNear))
                 reuse(fs, child, depth + 1);  // before the triangles near it are gathered: none are needed
             else
-                classify(fs, child, depth + 1, near(nearby, child));
+                classify(fs, child, depth + 1, near(nearby, child), std::move(childNear));
         }
     }
 
