@@ -26,6 +26,8 @@ built=$(date +%s)
 source "$BUILD_DIR/sanitizer_env.sh"
 cd "$BUILD_DIR"
 rc=0
-ctest --output-on-failure -j "${JOBS:-2}" --timeout 900 ${SAN_CTEST_ARGS:-} || rc=$?
+# The install test (a consumer project built against the installed package) checks packaging, which the
+# normal suite has checked already; under the sanitizers it would only compile a second project.
+ctest --output-on-failure -j "${JOBS:-2}" --timeout 900 ${SAN_CTEST_ARGS:--LE install} || rc=$?
 echo "sanitize: build $((built - start)) s, tests $(($(date +%s) - built)) s"
 exit "$rc"

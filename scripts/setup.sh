@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12 packages), then configures and builds ompl_semantic.
-# Sourced by scripts/main.sh and scripts/test.sh; BUILD_DIR (default build) and BUILD_TYPE may be set.
+# Sourced by scripts/main.sh and scripts/test.sh; BUILD_DIR (default build) and BUILD_TYPE may be set, and
+# BUILD_TYPE_FLAGS, the compiler flags of that build type (CMAKE_CXX_FLAGS_<TYPE>) in place of CMake's.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
@@ -25,5 +26,9 @@ if ((${#missing[@]})); then
 fi
 
 JOBS="${JOBS:-$(nproc)}"
-cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" ${CMAKE_ARGS:-} >/dev/null
+TYPE_FLAGS=()
+if [ -n "${BUILD_TYPE_FLAGS:-}" ]; then
+    TYPE_FLAGS=("-DCMAKE_CXX_FLAGS_${BUILD_TYPE^^}=$BUILD_TYPE_FLAGS")
+fi
+cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE="$BUILD_TYPE" "${TYPE_FLAGS[@]}" ${CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j "$JOBS"

@@ -17,7 +17,9 @@ report() {
 trap report EXIT
 
 begin "normal build"
-source "$ROOT/scripts/setup.sh"
+# Line tables only (-g1), not full debug information: a third less compile time for the same code (-O2) and
+# still file:line in a backtrace. BUILD_TYPE_FLAGS= (empty) keeps CMake's -O2 -g.
+BUILD_TYPE_FLAGS="${BUILD_TYPE_FLAGS--O2 -g1 -DNDEBUG}" source "$ROOT/scripts/setup.sh"
 end "normal build"
 
 begin "normal tests"
