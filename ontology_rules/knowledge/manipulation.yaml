@@ -45,6 +45,16 @@ rules:
     rule: >-
       extracted_from(?a, ?h) :- action_identity(?a, extract), manipulated_object(?a, ?o), reference_geometry(?a, ?h),
       instance_of(?h, Hole), occupies(?o, ?h).
+  - id: extracted_from_shaft
+    doc: the shaft place of the reference shaft that the object sits around (the reverse of a mount)
+    rule: >-
+      extracted_from(?a, ?p) :- action_identity(?a, extract), manipulated_object(?a, ?o), reference_geometry(?a, ?b),
+      shaft_of(?p, ?b), occupies(?o, ?p).
+  - id: extracted_from_shaft_place
+    doc: the reference is the shaft place itself
+    rule: >-
+      extracted_from(?a, ?p) :- action_identity(?a, extract), manipulated_object(?a, ?o), reference_geometry(?a, ?p),
+      instance_of(?p, ShaftPlace), occupies(?o, ?p).
   - has_extracted_from(?a) :- extracted_from(?a, _).
   - id: extract_goal_place
     doc: the place beyond the hole's top opening, the way the object came in
@@ -98,7 +108,7 @@ rules:
 constraints:
   - id: extract_from_no_hole
     severity: error
-    message: "extract {?o} from {?b}: {?o} is in no hole of {?b} (occupies)"
+    message: "extract {?o} from {?b}: {?o} is in no hole of {?b} and around no shaft of it (occupies)"
     deny: "action_identity(?a, extract), manipulated_object(?a, ?o), reference_geometry(?a, ?b), not has_extracted_from(?a)"
   - id: put_without_place
     severity: error

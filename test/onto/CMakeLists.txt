@@ -1,1 +1,2 @@
 ompl_semantic_add_test(onto_test_mount test_mount.cpp ompl_semantic::ompl_semantic)
+ompl_semantic_add_test(onto_test_mount_task test_mount_task.cpp ompl_semantic::ompl_semantic)

@@ -110,7 +110,7 @@ actions:
     catch (const InputError &e)
     {
         const std::string what = e.what();
-        EXPECT_NE(what.find("twice.yaml:4:5: action 'in2': O2 is in a hole (left there by action 'in1')"),
+        EXPECT_NE(what.find("twice.yaml:4:5: action 'in2': O2 is in a hole or on a shaft (left there by action 'in1')"),
                   std::string::npos) << what;
     }
 }

@@ -1,5 +1,7 @@
 #include "ompl_semantic/environment/Occupancy.h"
 
+#include <cmath>
+
 #include "ompl_semantic/environment/CollisionWorld.h"
 
 namespace ompl_semantic
@@ -40,12 +42,37 @@ namespace ompl_semantic
             return world;
         }
 
+        /** A bore of \a body parallel to the shaft of \a place that holds the shaft's axis over their common span. */
+        bool aroundShaft(const RigidBody &body, const Place &place)
+        {
+            for (const HoleInfo &bore : body.holes)
+            {
+                // The shaft's axis in the bore's frame.
+                const Eigen::Isometry3d placeToBore = (body.pose * bore.frame).inverse() * place.pose;
+                const Eigen::Vector3d a = placeToBore * Eigen::Vector3d(place.sectionCenter.x(), place.sectionCenter.y(), place.zMin);
+                const Eigen::Vector3d b = placeToBore * Eigen::Vector3d(place.sectionCenter.x(), place.sectionCenter.y(), place.zMax);
+                const Eigen::Vector3d d = b - a;
+                if (std::abs(d.normalized().z()) < std::cos(5.0 * M_PI / 180.0))
+                    continue;
+                const double lo = std::max(std::min(bore.floor, bore.top), std::min(a.z(), b.z()));
+                const double hi = std::min(std::max(bore.floor, bore.top), std::max(a.z(), b.z()));
+                if (!(hi > lo))
+                    continue;
+                const Eigen::Vector3d mid = a + d * ((0.5 * (lo + hi) - a.z()) / d.z());
+                if (bore.cut.section.signedDistance(mid.head<2>() - bore.cut.center) > 0.0)
+                    return true;
+            }
+            return false;
+        }
+
         bool occupies(const RigidBody &body, const Eigen::AlignedBox3d &box, const Place &hole)
         {
             if (hole.kind != Place::Kind::Hole || !hole.section || body.name == hole.body || body.mesh.vertices.empty())
                 return false;
             if (!box.intersects(hole.worldBounds()))
                 return false;
+            if (hole.onto)
+                return aroundShaft(body, hole);
             const Eigen::Isometry3d bodyToPlace = hole.pose.inverse() * body.pose;
             return vertexInside(body, hole, bodyToPlace) || axisInsideSolid(body, hole, bodyToPlace.inverse());
         }

@@ -77,9 +77,13 @@ namespace ompl_semantic
 
     InsertionRegion extractRegion(const RigidBody &object, const Place &hole, double clearance)
     {
-        const Eigen::Vector3d p = pointingOf(object);
+        // Out of a hole the object leads with its pointing end; off a shaft, a part (a gear, a washer) leads with
+        // its end nearest the shaft's base, whatever its pointing direction: the body-frame direction against
+        // the withdrawal.
+        const Eigen::Vector3d p = hole.onto ? Eigen::Vector3d(object.pose.linear().transpose() * -hole.openingDirection())
+                                            : pointingOf(object);
         InsertionRegion r;
-        r.into = hole.openingDirection();  // out of the hole
+        r.into = hole.openingDirection();  // out of the hole, or over the shaft's tip
         r.leadBody = p * object.extentAlong(p);
         // The line through the leading point as it is now, parallel to the axis: the straight withdrawal.
         const Eigen::Vector3d lead = object.pose * r.leadBody;

@@ -44,6 +44,9 @@ namespace ompl_semantic
                 const std::string s = "scene " + scene.file + ": place " + p.name;
                 kb.addFact("instance_of", {sym(p.name), sym("ShaftPlace")}, s);
                 kb.addFact("shaft_of", {sym(p.name), sym(p.body)}, s);
+                // Off the shaft is over its tip: the direction an extract withdraws a part along.
+                const Eigen::Vector3d up = p.openingDirection();
+                kb.addFact("has_opening_direction", {sym(p.name), dl::Value::vec3(up.x(), up.y(), up.z())}, s);
             }
     }
 

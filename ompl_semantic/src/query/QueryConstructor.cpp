@@ -137,11 +137,13 @@ namespace ompl_semantic
                 kb.addFact("has_origin", {sym(p.name), v3(p.floorCenter())}, s);
                 if (p.throughHole)
                     kb.addFact("through_hole", {sym(p.name)}, s);
-                // Any body in the hole, fixed or movable, holds it already (Occupancy.h).
+            }
+            // Any body in the hole, fixed or movable, holds it already; a part around a shaft holds its place
+            // (Occupancy.h): what an extract takes out.
+            if (p.kind == Place::Kind::Hole)
                 for (const auto &b : scene.bodies)
                     if (occupiesHole(b, p))
                         kb.addFact("occupies", {sym(b.name), sym(p.name)}, src + ": body " + b.name + " in " + p.name);
-            }
         }
         const auto &borders = env.freeSpace().borders();
         for (const auto &b : borders)

@@ -58,10 +58,16 @@ namespace ompl_semantic::tasks
             return in;
         }
 
-        /** Where an action leaves its object: in a hole after an insert, out of any after the others. */
+        /** Where an action leaves its object: in a hole after an insert, around a shaft after a mount (both taken
+            out by an extract only), free after the others. */
+        bool leavesInPlace(const ActionSpec &a)
+        {
+            return a.identity == "insert" || a.identity == "mount";
+        }
+
         void track(std::set<std::string> &inHole, const ActionSpec &a)
         {
-            if (a.identity == "insert")
+            if (leavesInPlace(a))
                 inHole.insert(a.object);
             else
                 inHole.erase(a.object);
@@ -111,13 +117,13 @@ namespace ompl_semantic::tasks
             const bool in = inHole.count(a.object) > 0;
             const std::string by = leftBy.count(a.object) ? "action '" + leftBy[a.object] + "'" : "the scene";
             if (in && a.identity != "extract")
-                throw InputError(a.where, "action '" + a.id + "': " + a.object + " is in a hole (left there by " + by +
-                                              "); only an extract can take it out: add one before this " + a.identity);
+                throw InputError(a.where, "action '" + a.id + "': " + a.object + " is in a hole or on a shaft (left there by " +
+                                              by + "); only an extract can take it out: add one before this " + a.identity);
             if (!in && a.identity == "extract")
                 throw InputError(a.where, "action '" + a.id + "': extract " + a.object + ": at this point of the task it "
-                                                                                          "is in no hole");
+                                                                                          "is in no hole and on no shaft");
             track(inHole, a);
-            if (a.identity == "insert")
+            if (leavesInPlace(a))
                 leftBy[a.object] = a.id;
         }
     }

@@ -36,7 +36,8 @@ namespace ompl_semantic
     /** \brief extract: the object keeps its current orientation and its leading point (the one an insertion leads
         with) ends between \a margin and margin + max(margin, a quarter of the object's length) beyond the hole's
         top opening, on the line through its current position parallel to the hole's axis: a straight withdrawal
-        ends in it. */
+        ends in it. Off a shaft's place (Place::onto), the leading point is the part's end nearest the shaft's
+        base, and the region lies beyond the shaft's tip. */
     InsertionRegion extractRegion(const RigidBody &object, const Place &hole, double clearance);
 
     /** \brief put into a box place: down along the box's -z, the lowest point \a gap to 3 gap above the box's floor
