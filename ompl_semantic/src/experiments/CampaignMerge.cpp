@@ -4,6 +4,7 @@
 
 #include "ompl_semantic/experiments/AtomicFile.h"
 #include "CampaignDirectory.h"
+#include "ompl_semantic/experiments/DirectoryLock.h"
 #include "RunRecord.h"
 #include "ompl_semantic/environment/InputError.h"
 #include "ompl_semantic/experiments/CampaignReport.h"
@@ -76,6 +77,7 @@ namespace ompl_semantic
     std::string mergeCampaigns(const std::vector<std::string> &dirs, const std::string &outDir)
     {
         const fs::path out(outDir);
+        const campaign::DirectoryLock lock(out);
         const json fp = sharedFingerprint(dirs, out);
         fs::create_directories(out / "runs");
         fs::create_directories(out / "oracle");

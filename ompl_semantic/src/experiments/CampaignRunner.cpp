@@ -14,6 +14,7 @@
 
 #include "ompl_semantic/experiments/AtomicFile.h"
 #include "CampaignDirectory.h"
+#include "ompl_semantic/experiments/DirectoryLock.h"
 #include "CampaignShard.h"
 #include "Oracle.h"
 #include "RunRecord.h"
@@ -207,6 +208,7 @@ namespace ompl_semantic
         const double time = options.time > 0 ? options.time : campaign.time;
         campaign::checkSelection(campaign, options);
         const fs::path out(options.out);
+        const campaign::DirectoryLock lock(out);
         campaign::claimForRuns(out, campaign::fingerprint(campaign, runs, time), options.resume);
         CampaignOutcome outcome;
         const std::vector<campaign::RunUnit> todo = campaign::unitsToRun(campaign, options, runs, out, outcome);

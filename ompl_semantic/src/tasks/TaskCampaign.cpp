@@ -10,6 +10,7 @@
 
 #include "ompl_semantic/experiments/AtomicFile.h"
 #include "ompl_semantic/experiments/CampaignPlanner.h"
+#include "ompl_semantic/experiments/DirectoryLock.h"
 #include "ompl_semantic/experiments/Statistics.h"
 #include "ompl_semantic/planners/StopRequest.h"
 #include "ompl_semantic/tasks/TaskPlanner.h"
@@ -150,6 +151,7 @@ namespace ompl_semantic::tasks
                                                   "--shard are for action campaigns");
         const unsigned runs = options.runs > 0 ? static_cast<unsigned>(options.runs) : c.runs;
         const double time = options.time > 0 ? options.time : c.time;
+        const campaign::DirectoryLock lock(options.out);
         TaskCampaignOutcome outcome;
         std::vector<EntryFigures> entries;
         // As OMPL's Benchmark does for an action campaign: the planners' own messages (a stock planner set up again
