@@ -10,3 +10,7 @@ target_compile_definitions(planners_test_union_goal PRIVATE OMPL_SEMANTIC_CLI="$
 add_dependencies(planners_test_union_goal ompl-semantic)
 ompl_semantic_add_test(planners_test_corridor test_corridor.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(planners_test_bore_chains test_bore_chains.cpp ompl_semantic::ompl_semantic)
+find_package(nlohmann_json REQUIRED)
+ompl_semantic_add_test(planners_test_json_errors test_json_errors.cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(planners_test_json_errors PRIVATE OMPL_SEMANTIC_CLI="$<TARGET_FILE:ompl-semantic>")
+add_dependencies(planners_test_json_errors ompl-semantic)

@@ -38,22 +38,21 @@ int main(int argc, char **argv)
     }
     catch (const ompl_semantic::InputError &e)
     {
-        std::cerr << e.what() << "\n";
-        return 2;
+        const auto &at = e.where();
+        return ompl_semantic::cli::reportError(app, {2, e.what(), e.problem(), at.file, at.line, at.column});
     }
     catch (const ompl_semantic::datalog::DatalogError &e)
     {
         // A diagnostic located in a file is bad input (a rule, a fact, the derived-fact limit); one without a
         // location comes from the program's own host predicates.
-        std::cerr << e.what() << "\n";
+        ompl_semantic::cli::ErrorReport r{1, e.what(), e.what(), "", 0, 0};
         for (const auto &d : e.diagnostics())
-            if (!d.location.file.empty())
-                return 2;
-        return 1;
+            if (!d.location.file.empty() && r.code == 1)
+                r = {2, e.what(), d.message, d.location.file, d.location.line, d.location.column};
+        return ompl_semantic::cli::reportError(app, r);
     }
     catch (const std::exception &e)
     {
-        std::cerr << "ompl-semantic: error: " << e.what() << "\n";
-        return 1;
+        return ompl_semantic::cli::reportError(app, {1, std::string("ompl-semantic: error: ") + e.what(), e.what(), "", 0, 0});
     }
 }
