@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "SceneReading.h"
+#include "ompl_semantic/environment/WorkspaceBounds.h"
 
 namespace ompl_semantic
 {
@@ -159,8 +160,8 @@ namespace ompl_semantic
                     msg << "; lengths are in metres: a mesh in millimetres needs 'scale: 0.001'";
                 throw InputError(b.where, msg.str());
             }
-            if (!workspace.contains(world))
-                throw InputError(b.where, what + ": the body lies (partly) outside the workspace");
+            if (const auto out = outsideWorkspace(workspace, world))
+                throw InputError(b.where, what + ": the body lies (partly) outside the workspace, " + *out);
         }
 
         /** Body \a index (0-based) of `bodies:`, named uniquely among \a names: its geometric layer (geometry,

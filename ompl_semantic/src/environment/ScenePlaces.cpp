@@ -4,6 +4,7 @@
 #include <set>
 
 #include "SceneReading.h"
+#include "ompl_semantic/environment/WorkspaceBounds.h"
 
 namespace ompl_semantic::detail
 {
@@ -126,8 +127,8 @@ namespace ompl_semantic::detail
             else
             {
                 readPlaceRegion(r, p);
-                if (!scene.workspace.contains(p.worldBounds()))
-                    throw InputError(p.where, "place '" + p.name + "': the region lies (partly) outside the workspace");
+                if (const auto out = outsideWorkspace(scene.workspace, p.worldBounds()))
+                    throw InputError(p.where, "place '" + p.name + "': the region lies (partly) outside the workspace, " + *out);
             }
             readAttributes(r, p);
             r.finish();

@@ -3,6 +3,7 @@
 
 #include "ompl_semantic/query/GoalRegions.h"
 #include "ompl_semantic/query/OntoGoals.h"
+#include "ompl_semantic/environment/WorkspaceBounds.h"
 
 namespace ompl_semantic
 {
@@ -69,8 +70,8 @@ namespace ompl_semantic
         const RigidBody &object = *env.scene().body(a.object);
         const Eigen::Isometry3d pose = moveTargetPose(object, *a.target);
         const std::string what = "action '" + a.id + "': move " + a.object + ": the goal pose ";
-        if (!env.scene().workspace.contains(object.mesh.transformed(pose).bounds()))
-            throw InputError(a.target->where, what + "puts it (partly) outside the workspace");
+        if (const auto out = outsideWorkspace(env.scene().workspace, object.mesh.transformed(pose).bounds()))
+            throw InputError(a.target->where, what + "puts it (partly) outside the workspace, " + *out);
         if (env.collisionWorld(a.object)->isValid(pose))
             return;
         const std::string other = collidingBody(env, a.object, pose);
