@@ -215,7 +215,10 @@ namespace ompl_semantic::cli
     {
         const QueryInputs in = readInputs();
         datalog::KnowledgeBase kb;
-        if (!evaluateKnowledge(in, kb))
+        // Rules that report errors (a denial: "O2 is in no hole of O1") still answer --ask and --why when the
+        // evaluation ran, so that what led to the denial can be looked at; the exit status stays 2.
+        const bool clean = evaluateKnowledge(in, kb);
+        if (!clean && (!kb.evaluated() || (asks.empty() && whys.empty())))
             return 2;
         nlohmann::json j;
         j["derived_facts"] = kb.derivedFactCount();
@@ -231,6 +234,6 @@ namespace ompl_semantic::cli
         }
         if (asJson)
             std::cout << j.dump(2) << "\n";
-        return 0;
+        return clean ? 0 : 2;
     }
 }  // namespace ompl_semantic::cli
