@@ -49,7 +49,7 @@ def bored_block(name, cls, size, section, pose, movable=True, extra=""):
                                                                 fmt(pose[0]), fmt(pose[1]), extra))
 
 
-def write(name, header, bodies, places, actions):
+def write(name, header, bodies, places, actions, campaign=True):
     folder = os.path.join(ROOT, "scenes", "onto", name)
     os.makedirs(folder, exist_ok=True)
     with open(os.path.join(folder, "scene.yaml"), "w") as f:
@@ -59,6 +59,8 @@ def write(name, header, bodies, places, actions):
                 "default_place: {name: P1, complexity: free}\nfree_space: {octree_depth: 7}\n\nbodies:\n" % name)
         f.write(bodies)
         f.write("\nplaces:\n" + places)
+    if not campaign:
+        return
     os.makedirs(os.path.join(ROOT, "config", "onto"), exist_ok=True)
     with open(os.path.join(ROOT, "config", "onto", name + ".yaml"), "w") as f:
         f.write("# Mount campaign (docs/onto.md): %s.\n" % header[0])
@@ -94,19 +96,22 @@ def bushing_hex():
           "  - {id: mount_bushing, identity: mount, object: bushing, reference: hex_shaft}\n")
 
 
-def gear_stack():
+def gear_stack(name="gear_stack", gear1_movable=False):
     r_shaft, gap, length, z_base, thick = 0.010, 0.0002, 0.06, 0.01, 0.02
     r_bore = r_shaft + gap
     section = "{shape: circle, radius: %g, segments: 32}" % r_bore
     seated = ([0.0, 0.0, z_base + thick / 2 + 1e-4], [1.0, 0.0, 0.0, 0.0])
     start = ([0.08, 0.07, 0.16], quat_about([0.5, -1.0, 0.1], 0.7))
     bodies = plate(z_base) + shaft_body("shaft", "type: cylinder, radius: %g, segments: 32" % r_shaft, length, z_base)
-    bodies += bored_block("gear1", "Gear", [0.06, 0.06, thick], section, seated, movable=False)
+    bodies += bored_block("gear1", "Gear", [0.06, 0.06, thick], section, seated, movable=gear1_movable)
     bodies += bored_block("gear2", "Gear", [0.05, 0.05, thick], section, start)
     header = ["a stack of two gears: gear2 onto the shaft on which gear1 already sits (it stops on gear1)",
               "Designed fit: radial gap %.2f mm; gear1 seated 0.1 mm above the plate; roll free." % (gap * 1e3)]
-    write("gear_stack", header, bodies, "  - {name: AROUND_SHAFT, shaft: {body: shaft}}\n",
-          "  - {id: mount_gear2, identity: mount, object: gear2, reference: shaft}\n")
+    if gear1_movable:
+        header = ["the gear stack with gear1 movable, for a service task (config/tasks/gear_stack_service.yaml):",
+                  "gear1 sits on the shaft; gear2 goes on above it and must come off first."] + header[1:]
+    write(name, header, bodies, "  - {name: AROUND_SHAFT, shaft: {body: shaft}}\n",
+          "  - {id: mount_gear2, identity: mount, object: gear2, reference: shaft}\n", campaign=not gear1_movable)
 
 
 def washer_bolt():
@@ -133,3 +138,4 @@ if __name__ == "__main__":
     gear_shaft()
     bushing_hex()
     gear_stack()
+    gear_stack("gear_stack_service", gear1_movable=True)

@@ -90,3 +90,20 @@ TEST(MountTask, APartBesideTheShaftIsOnNoShaftAndItsExtractIsDenied)
     EXPECT_NE(o.failure.find("extract gear from shaft: gear is in no hole of shaft and around no shaft of it"),
               std::string::npos) << o.failure;
 }
+
+TEST(MountTask, AStackComesOffTopFirstWhenTheGivenOrderTakesTheBottomGearFirst)
+{
+    // gear2 goes on above gear1; the file takes gear1 off first, which gear2 blocks: re-ordered, gear2 comes off
+    // and aside first, and the report says which actions the order found moved before the failed one.
+    const auto spec = tasks::loadTask(source("config/tasks/gear_stack_service.yaml"));
+    tasks::TaskPlanner planner(spec);
+    const tasks::TaskOutcome out = planner.run();
+    ASSERT_TRUE(out.solved) << out.firstFailureWhy;
+    EXPECT_TRUE(out.reordered);
+    EXPECT_EQ(out.firstFailure, "take_off_bottom");
+    EXPECT_EQ(out.order, (std::vector<std::string>{"mount_top", "take_off_top", "top_aside", "take_off_bottom"}));
+    EXPECT_NE(out.reorderWhy.find("the order found does take_off_top, top_aside before take_off_bottom"), std::string::npos)
+        << out.reorderWhy;
+    EXPECT_FALSE(occupies(out.finalEnvironment->scene(), "gear1", "AROUND_SHAFT"));
+    EXPECT_FALSE(occupies(out.finalEnvironment->scene(), "gear2", "AROUND_SHAFT"));
+}

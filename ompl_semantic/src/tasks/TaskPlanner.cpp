@@ -226,16 +226,27 @@ namespace ompl_semantic::tasks
         const auto position = [&](const std::string &id) {
             return std::find(out.order.begin(), out.order.end(), id) - out.order.begin();
         };
-        std::vector<std::string> before, movedAfter;
-        for (std::size_t i = 0; i < failedIndex; ++i)
+        // What the order found changed around the failed action: earlier actions it does after it (one of them
+        // blocked it), later ones it does before it (one of them cleared its way).
+        std::vector<std::string> before, movedAfter, movedBefore;
+        for (std::size_t i = 0; i < actions.size(); ++i)
         {
-            before.push_back(actions[i].id);
-            if (position(actions[i].id) > position(out.firstFailure))
+            if (i < failedIndex)
+                before.push_back(actions[i].id);
+            if (i < failedIndex && position(actions[i].id) > position(out.firstFailure))
                 movedAfter.push_back(actions[i].id);
+            if (i > failedIndex && position(actions[i].id) < position(out.firstFailure))
+                movedBefore.push_back(actions[i].id);
         }
+        std::string change;
+        if (!movedAfter.empty())
+            change = out.firstFailure + " before " + joined(movedAfter);
+        if (!movedBefore.empty())
+            change += (change.empty() ? "" : ", and ") + joined(movedBefore) + " before " + out.firstFailure;
+        if (change.empty())
+            change = "the other actions in another order: " + joined(out.order);
         out.reorderWhy = "in the file's order, " + out.firstFailure + " failed after " + joined(before) + " (" +
-                         out.firstFailureWhy + "); the order found does " + out.firstFailure + " before " +
-                         joined(movedAfter);
+                         out.firstFailureWhy + "); the order found does " + change;
     }
 
     TaskOutcome TaskPlanner::run()
