@@ -400,3 +400,22 @@ TEST(Bench, DamagedRecordsAreNamedWithTheirLocationAndResumeExitsTwo)
         EXPECT_NE(r.output.find(record + expected), std::string::npos) << text << "\n" << r.output;
     }
 }
+
+TEST(Bench, ARecordOfAnotherRunIsMadeAgainWithAWarningNamingIt)
+{
+    // A valid record copied over another run's (its run index and seed are not that run's): `bench --resume` makes
+    // that run again and says which file and what differed, instead of counting a run twice.
+    const std::string file = write("copied.yaml", campaign("    - {strategy: GTO}\n"));
+    const std::string out = (scratch() / "bench_copied").string();
+    fs::remove_all(out);
+    const CliRun first = cli("bench " + file + " --runs 2 --out " + out + " --quiet");
+    ASSERT_EQ(first.status, 0) << first.output;
+    const std::string zero = out + "/runs/insert_o4/GTO/0.json", one = out + "/runs/insert_o4/GTO/1.json";
+    fs::copy_file(zero, one, fs::copy_options::overwrite_existing);
+    const CliRun r = cli("bench " + file + " --runs 2 --out " + out + " --resume --quiet");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find(one + ": a record of another run (run 0, not 1, seed "), std::string::npos) << r.output;
+    std::ifstream in(one);
+    const nlohmann::json again = nlohmann::json::parse(in);
+    EXPECT_EQ(again.at("run").get<int>(), 1);
+}

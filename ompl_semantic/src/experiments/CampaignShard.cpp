@@ -2,11 +2,46 @@
 
 #include <algorithm>
 
+#include <ompl/util/Console.h>
+
 #include "RunRecord.h"
 #include "ompl_semantic/environment/InputError.h"
+#include "ompl_semantic/experiments/CampaignRunner.h"
 
 namespace ompl_semantic::campaign
 {
+    namespace
+    {
+        /** What \a record, a valid run record, says differently from the unit \a key; empty if nothing. */
+        std::string mismatch(const json &record, const RunKey &key)
+        {
+            std::string d;
+            const auto differs = [&](const char *field, const std::string &got, const std::string &want) {
+                if (got != want)
+                    d += (d.empty() ? "" : ", ") + std::string(field) + " " + got + ", not " + want;
+            };
+            differs("action", record.at("action").get<std::string>(), key.action);
+            differs("planner", record.at("planner").get<std::string>(), key.planner);
+            differs("run", std::to_string(record.at("run").get<long long>()), std::to_string(key.run));
+            differs("seed", std::to_string(record.at("seed").get<long long>()), std::to_string(key.seed));
+            return d;
+        }
+
+        /** True if the unit's run is recorded in \a out by this campaign; see unitsToRun. */
+        bool recorded(const std::filesystem::path &out, const RunKey &key)
+        {
+            const std::filesystem::path file = recordPath(out, key.action, key.planner, key.run);
+            if (!std::filesystem::exists(file))
+                return false;
+            const std::string differs = mismatch(readRunRecord(file), key);
+            if (differs.empty())
+                return true;
+            OMPL_WARN("%s: a record of another run (%s): the run is made again and replaces it", file.c_str(),
+                      differs.c_str());
+            return false;
+        }
+    }  // namespace
+
     void checkSelection(const Campaign &campaign, const BenchOptions &options)
     {
         const Experiment &exp = campaign.experiment;
@@ -40,7 +75,8 @@ namespace ompl_semantic::campaign
                                                            campaign.planners[p].name) == options.only.end())
                         continue;
                     ++outcome.selected;
-                    if (std::filesystem::exists(recordPath(out, exp.actions[a].id, campaign.planners[p].name, r)))
+                    const std::string &action = exp.actions[a].id, &planner = campaign.planners[p].name;
+                    if (recorded(out, {action, planner, r, runSeed(campaign.seed, action, planner, r), 0.0}))
                         ++outcome.skipped;
                     else
                         todo.push_back({a, p, r});

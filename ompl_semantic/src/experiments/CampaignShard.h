@@ -23,7 +23,10 @@ namespace ompl_semantic::campaign
         N-th, --only keeps the named planners, and the runs already recorded in \a out are counted in
         \a outcome.skipped instead. Returned in run-major order (run 0 of every action and planner, then run 1,
         ...), so that a campaign cut short has every pair at the same number of runs, give or take one. Sets
-        \a outcome.selected. */
+        \a outcome.selected. A recorded run is read first: a damaged record throws InputError naming it (a file
+        that cannot be read may be a disk's or a user's mistake worth knowing of); a valid record of another run
+        (its action, planner, run index or seed not this unit's: a file copied in from elsewhere) is run again,
+        with a warning naming the file and what differs. */
     std::vector<RunUnit> unitsToRun(const Campaign &campaign, const BenchOptions &options, unsigned runs,
                                     const std::filesystem::path &out, CampaignOutcome &outcome);
 } // namespace ompl_semantic::campaign
