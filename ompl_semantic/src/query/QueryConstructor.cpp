@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -378,12 +379,44 @@ namespace ompl_semantic
             space->freeState(start);
         }
 
+        /** Why \a goal, a region of \a place without a collision-free configuration, has none, as far as one sample
+            tells: the body it meets, and when that body has a hole on the same axis (a bore above the goal hole),
+            that hole and the object's clearance in it. Empty if the sample meets nothing (it lies in a solid). */
+        std::string whatBlocksTheGoal(const Environment &env, const ompl::base::SpaceInformationPtr &si,
+                                      const InsertionGoal &goal, const std::string &object, const Place &place)
+        {
+            ompl::base::State *s = si->allocState();
+            goal.sampleGoal(s);
+            const std::string other = collidingBody(env, object, stateToPose(s));
+            si->freeState(s);
+            if (other.empty())
+                return "";
+            const Eigen::Vector3d axis = place.openingDirection(), at = place.openingCenter();
+            for (const auto &p : env.scene().places)
+            {
+                if (p.body != other || p.kind != Place::Kind::Hole || p.onto || !p.section)
+                    continue;
+                const Eigen::Vector3d off = p.openingCenter() - at;
+                const bool coaxial = std::abs(p.openingDirection().dot(axis)) > std::cos(M_PI / 180.0) &&
+                                     (off - off.dot(axis) * axis).norm() < std::max(1e-3, 0.5 * p.section->minWidth());
+                const Clearance *fit = env.clearance(object, p.name);
+                if (coaxial && fit && fit->section <= 0.0)
+                {
+                    char buf[64];
+                    std::snprintf(buf, sizeof buf, "%.3f mm", fit->section * 1e3);
+                    return "; it meets " + other + ", whose hole " + p.name + " on the same axis is too narrow for " +
+                           object + " (section clearance " + buf + ")";
+                }
+            }
+            return "; a goal sample meets " + other;
+        }
+
         /** Keeps, in rank order, the candidates whose region holds a collision-free goal configuration (each with its
             own InsertionGoal); the others are dropped with the reason. With several, a place without one is left out,
             not the whole query. \throws InputError when none is left. */
-        void keepCandidatesWithAGoalPose(PathPlanningQuery &q, const ompl::base::SpaceInformationPtr &si,
-                                         const ActionSpec &action, std::vector<GoalCandidate> candidates,
-                                         std::uint_fast32_t seed)
+        void keepCandidatesWithAGoalPose(PathPlanningQuery &q, const Environment &env,
+                                         const ompl::base::SpaceInformationPtr &si, const ActionSpec &action,
+                                         std::vector<GoalCandidate> candidates, std::uint_fast32_t seed)
         {
             const ompl::base::StateSpacePtr &space = si->getStateSpace();
             ompl::base::State *probe = space->allocState();
@@ -397,8 +430,10 @@ namespace ompl_semantic
                     q.candidates.push_back(std::move(c));
                     continue;
                 }
+                const Place *place = env.scene().place(c.place);
                 const std::string why = "no collision-free goal configuration of " + action.object + " in " + c.place +
-                                        " (2000 aligned samples tried)";
+                                        " (2000 aligned samples tried)" +
+                                        (place ? whatBlocksTheGoal(env, si, *c.goal, action.object, *place) : "");
                 if (firstFailure.empty())
                     firstFailure = why;
                 q.droppedCandidates.push_back(c.place + ": " + why);
@@ -624,7 +659,7 @@ namespace ompl_semantic
         q->passages = passages(action, body, candidates);
         placeSemantics(*q);
         addStart(*q, si, body);
-        keepCandidatesWithAGoalPose(*q, si, action, std::move(candidates), seed);
+        keepCandidatesWithAGoalPose(*q, env_, si, action, std::move(candidates), seed);
         topologicalPaths(*q);
         setGoal(*q, si, seed);
         return q;
