@@ -1,5 +1,6 @@
 // query --ask and --why when the rules report errors (issue 25): a denied action's facts can still be asked and
 // explained, so that the user sees what led to the denial; the exit status stays 2 and the denial is on stderr.
+// And `query` gives put, move and mount actions the facts `plan` gives them.
 #include <filesystem>
 #include <fstream>
 
@@ -27,4 +28,19 @@ TEST(QueryWhy, ADeniedActionsFactsAreStillExplainedAndTheStatusIsTwo)
     const std::string plain = runCli("query " + file, status);
     EXPECT_EQ(status, 2);
     EXPECT_EQ(plain, "");
+}
+
+TEST(QueryWhy, PutAndMoveActionsGetTheFactsPlanGivesThem)
+{
+    // A put into a box place and a move to a pose need facts of the place and of the action (region_size,
+    // put_extent, the move's reference place): without them `query` denied the shipped tasks that `task` plans.
+    for (const std::string task : {"pen_maintenance", "wall_slot_move", "shape_sorter_disassembly"})
+    {
+        int status = -1;
+        const std::string out = runCli("query " + std::string(OMPL_SEMANTIC_SOURCE_DIR) + "/config/tasks/" + task +
+                                           ".yaml --ask 'goal_place(?a, ?p)'",
+                                       status, "&1");
+        EXPECT_EQ(status, 0) << task << ": " << out;
+        EXPECT_EQ(out.find("error"), std::string::npos) << task << ": " << out;
+    }
 }

@@ -10,6 +10,7 @@
 
 #include "Commands.h"
 #include "ompl_semantic/environment/YamlReader.h"
+#include "ompl_semantic/query/GoalRegions.h"
 #include "ompl_semantic/query/OntoGoals.h"
 #include "ompl_semantic/query/QueryConstructor.h"
 
@@ -90,18 +91,19 @@ namespace ompl_semantic::cli
                 kb.loadFile((std::filesystem::path(datalog::shippedKnowledgeDir()) / "all.yaml").string());
             for (const auto &k : in.knowledgeFiles)
                 kb.loadFile(k);
+            // The facts `plan` gives the rules, so that extract, put, move and mount are answered as they are planned
+            // (each action on the scene as the file gives it: a task's later actions see no earlier move).
             for (const auto &e : in.envs)
             {
                 emitSceneFacts(*e, kb);
-                emitShaftPlaceFacts(*e, kb);  // only scenes with shaft places have any
+                emitPlaceFacts(*e, kb);  // hole openings, box places, shaft places
             }
             for (std::size_t i = 0; i < in.experiments.size(); ++i)
                 for (const auto &a : in.experiments[i].actions)
                 {
                     emitActionFacts(a, kb);
                     emitTopologicalCosts(*in.envs[in.experimentEnv[i]], a, kb);
-                    if (a.identity == "mount" && in.envs[in.experimentEnv[i]]->scene().body(a.object))
-                        emitMountFacts(*in.envs[in.experimentEnv[i]], a, kb);
+                    emitTaskActionFacts(*in.envs[in.experimentEnv[i]], a, kb);  // put, move, mount
                 }
             try
             {
