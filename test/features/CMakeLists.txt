@@ -1,4 +1,4 @@
-# Mesh features: slicing, section classification, hole detection and verification, peg inference.
+# Mesh features: slicing, section classification, hole detection and verification, peg inference and detection.
 ompl_semantic_add_test(test_features_slice test_slice.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_features_holes test_holes.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_features_external test_external.cpp ompl_semantic::ompl_semantic)
@@ -7,3 +7,4 @@ ompl_semantic_add_test(test_features_scene_holes test_scene_holes.cpp ompl_seman
 ompl_semantic_add_test(test_features_hole_overlap test_hole_overlap.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_features_nonconvex_scene test_nonconvex_scene.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_features_cut_corners test_cut_corners.cpp ompl_semantic::ompl_semantic)
+ompl_semantic_add_test(test_features_pegs test_pegs.cpp ompl_semantic::ompl_semantic)
