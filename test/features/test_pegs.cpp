@@ -303,6 +303,60 @@ TEST(DetectPegs, NothingOnASocket)
         }
 }
 
+TEST(DetectPegs, BoltShankShroudedPinAndChamferedTip)
+{
+    // A hex-head bolt (the issue's: head 13 mm across flats, shank d 7.8 mm, 20 mm long) pointing +z: the shank is
+    // the peg, on the head as its shoulder; the head is not a peg (the shank behind it is narrower).
+    const Eigen::Isometry3d f = frameFromAxis(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, 0.02));
+    TriangleMesh bolt = makePrism(Section2D::circle(0.0039, 48), 0.02).transformed(f * Eigen::Translation3d(0, 0, 0.01));
+    bolt.append(makePrism(Section2D::regular(6, 0.0065 / std::cos(M_PI / 6), 0.0), 0.005)
+                    .transformed(f * Eigen::Translation3d(0, 0, 0.0225)));
+    const std::vector<DetectedPeg> shank = detectPegs(bolt);
+    ASSERT_EQ(shank.size(), 1u);
+    std::printf("bolt: %s\n", shank[0].describe().c_str());
+    EXPECT_EQ(shank[0].section.kind, SectionFit::Kind::Circle);
+    EXPECT_NEAR(shank[0].section.radius, 0.0039, 1e-9);
+    EXPECT_LT(angleDeg(shank[0].direction(), Eigen::Vector3d::UnitZ()), 1e-6);
+    EXPECT_NEAR((shank[0].frame.translation() - f.translation()).norm(), 0.0, 1e-9);
+    EXPECT_NEAR(shank[0].length, 0.02, 1e-9);
+    EXPECT_TRUE(shank[0].shoulder);
+
+    // A pin standing in a pocket (a connector's pin in its shroud): the shroud beside the tip leaves it free.
+    TriangleMesh shroud = makeBlockWithHoles({0.03, 0.03, 0.02}, {feature_test::cut("pocket", Section2D::circle(0.007, 48), {0, 0}, 0.012)});
+    DeclaredPeg pin;
+    pin.name = "pin";
+    pin.frame = frameFromAxis(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, 0.006));
+    pin.section = Section2D::circle(0.002, 32);
+    pin.length = 0.008;
+    shroud.append(makePrism(pin.section, pin.length).transformed(pin.frame * Eigen::Translation3d(0, 0, 0.004)));
+    EXPECT_TRUE(verifyPeg(shroud, pin).shoulder);
+    const std::vector<DetectedPeg> pins = detectPegs(shroud);
+    ASSERT_EQ(pins.size(), 1u);
+    EXPECT_NEAR((pins[0].frame.translation() - pin.frame.translation()).norm(), 0.0, 1e-9);
+    EXPECT_NEAR(pins[0].length, pin.length, 1e-9);
+    EXPECT_TRUE(pins[0].shoulder);
+
+    // A peg with a conical lead-in (2 mm) pointing -x on a cube: the tip face is where the cone starts.
+    DeclaredPeg tipped;
+    tipped.name = "tipped";
+    tipped.frame = frameFromAxis(Eigen::Vector3d::UnitX(), Eigen::Vector3d(-0.058, 0.0, 0.0));
+    tipped.section = Section2D::circle(0.005, 48);
+    tipped.length = 0.018;
+    Eigen::Isometry3d flip = Eigen::Isometry3d::Identity();
+    flip.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    TriangleMesh part = makeTippedPrism(tipped.section, 0.02, 0.002).transformed(tipped.frame * Eigen::Translation3d(0, 0, 0.008) * flip);
+    part.append(makeBox({0.08, 0.08, 0.08}).transformed(tipped.frame * Eigen::Translation3d(0, 0, 0.018 + 0.04)));
+    EXPECT_TRUE(verifyPeg(part, tipped).shoulder);
+    const std::vector<DetectedPeg> lead = detectPegs(part);
+    ASSERT_EQ(lead.size(), 1u);
+    std::printf("tipped: %s\n", lead[0].describe().c_str());
+    EXPECT_LT(angleDeg(lead[0].direction(), -Eigen::Vector3d::UnitX()), 1e-6);
+    EXPECT_NEAR((lead[0].frame.translation() - tipped.frame.translation()).norm(), 0.0, 1e-9);
+    EXPECT_NEAR(lead[0].length, 0.018, 1e-9);
+    // declaring the tip at the cone's apex: the cone is not the section
+    expectRejected(part, moved(tipped, {0, 0, -0.002}), {"at 0.003 mm behind the tip the section is narrower than declared: the declared outline lies 4.99"});
+}
+
 TEST(ExternalPegs, FactoryAndAghPegsVerifyAsBarePrisms)
 {
     // The Factory round peg: d=7.995 mm, 50 mm long (factory_asset_info_insertion.yaml), with a 0.5 mm chamfer at

@@ -171,7 +171,8 @@ namespace ompl_semantic
                     }
                     for (const auto &l : s.loops)
                     {
-                        const bool over = loopContains(l, anchor_) || into(l, sec_, delta_) > delta_;
+                        // over the section: bounding the material at the anchor (not a shroud's outer loop), or inside it
+                        const bool over = (s.inMaterial(anchor_) && loopContains(l, anchor_)) || into(l, sec_, delta_) > delta_;
                         const double out = beyond(l, sec_, delta_);
                         if (over && out > delta_)
                             throw FeatureError(who_ + ": material " + mm(eps_) +
@@ -283,9 +284,11 @@ namespace ompl_semantic
                         {
                             constant_[k].push_back(detail::findLoop(s.q1[k], sl.loops[i], sl.outer[i], tol) >= 0 &&
                                                    detail::findLoop(s.q3[k], sl.loops[i], sl.outer[i], tol) >= 0);
+                            // no cavity inside: loops do not cross, so a smaller cavity with a vertex inside is inside
                             bool solid = sl.outer[i];
                             for (std::size_t j = 0; j < sl.loops.size() && solid; ++j)
-                                solid = sl.outer[j] || j == i || !loopContains(sl.loops[i], interiorPoint(sl.loops[j]));
+                                solid = sl.outer[j] || j == i || std::abs(loopArea(sl.loops[j])) >= std::abs(loopArea(sl.loops[i])) ||
+                                        !loopContains(sl.loops[i], sl.loops[j].front());
                             solid_[k].push_back(solid);
                         }
                     }
@@ -334,12 +337,14 @@ namespace ompl_semantic
                     return -1;
                 }
 
-                /** Some of \a a lies over the region of \a l. */
-                bool overlaps(const Loop2D &a, const Loop2D &l) const
+                /** Some of loop \a i of \a s lies over the region of \a l: a vertex inside it, or the loop bounds the
+                    material over its interior point (a shroud's outer loop around a pin bounds a cavity there). */
+                bool overlaps(const Slice &s, std::size_t i, const Loop2D &l) const
                 {
-                    if (loopContains(a, interiorPoint(l)))
+                    const Eigen::Vector2d p = interiorPoint(l);
+                    if (s.outer[i] && detail::innermost(s, p) == static_cast<int>(i))
                         return true;
-                    for (const auto &v : a)
+                    for (const auto &v : s.loops[i])
                         if (loopContains(l, v) && distanceToLoop(l, v) > margin(l))
                             return true;
                     return false;
@@ -361,7 +366,7 @@ namespace ompl_semantic
                     {
                         const std::size_t k = idx(j, low);
                         for (std::size_t i = 0; i < s_.mid[k].loops.size(); ++i)
-                            if (overlaps(s_.mid[k].loops[i], l) && (constant_[k][i] || !within(s_.mid[k].loops[i], l)))
+                            if (overlaps(s_.mid[k], i, l) && (constant_[k][i] || !within(s_.mid[k].loops[i], l)))
                                 return false;
                     }
                     return true;
