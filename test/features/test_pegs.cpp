@@ -38,25 +38,44 @@ namespace
         p.mesh = makePrism(section, length).transformed(p.peg.frame * Eigen::Translation3d(0, 0, 0.5 * length));
         p.shoulder = box.z() > 0.0;
         if (p.shoulder)
-            p.mesh.append(makeBox(box).transformed(p.peg.frame *
-                                                   Eigen::Translation3d(-offset.x(), -offset.y(), length + 0.5 * box.z())));
+            p.mesh.append(makeBox(box).transformed(
+                p.peg.frame * Eigen::Translation3d(-offset.x(), -offset.y(), length + 0.5 * box.z())));
         return p;
     }
 
     Section2D cross()
     {
-        const double a = 0.003, b = 0.009;  // arms 6 mm wide, 18 mm across
-        return Section2D::polygon({{a, -b}, {a, -a}, {b, -a}, {b, a}, {a, a}, {a, b}, {-a, b}, {-a, a}, {-b, a},
-                                   {-b, -a}, {-a, -a}, {-a, -b}});
+        const double a = 0.003, b = 0.009; // arms 6 mm wide, 18 mm across
+        return Section2D::polygon({{a, -b},
+                                   {a, -a},
+                                   {b, -a},
+                                   {b, a},
+                                   {a, a},
+                                   {a, b},
+                                   {-a, b},
+                                   {-a, a},
+                                   {-b, a},
+                                   {-b, -a},
+                                   {-a, -a},
+                                   {-a, -b}});
     }
 
     Section2D uShape()
     {
-        return Section2D::polygon({{-0.008, -0.006}, {0.008, -0.006}, {0.008, 0.006}, {0.004, 0.006}, {0.004, -0.002},
-                                   {-0.004, -0.002}, {-0.004, 0.006}, {-0.008, 0.006}});
+        return Section2D::polygon({{-0.008, -0.006},
+                                   {0.008, -0.006},
+                                   {0.008, 0.006},
+                                   {0.004, 0.006},
+                                   {0.004, -0.002},
+                                   {-0.004, -0.002},
+                                   {-0.004, 0.006},
+                                   {-0.008, 0.006}});
     }
 
-    Eigen::Vector3d tilted() { return Eigen::Vector3d(1, -2, 2).normalized(); }
+    Eigen::Vector3d tilted()
+    {
+        return Eigen::Vector3d(1, -2, 2).normalized();
+    }
 
     struct Case
     {
@@ -71,8 +90,10 @@ namespace
         const Eigen::Vector3d bare(0, 0, 0);
         return {
             // the cap: an 80 mm cube with a 20 mm circle peg along +y
-            {"circle +y", pegOnBox({0, 1, 0}, {0, 0.06, 0}, Section2D::circle(0.01, 64), 0.02, cube), SectionFit::Kind::Circle},
-            {"rectangle +x off-centre", pegOnBox({1, 0, 0}, {0.05, 0.01, -0.004}, Section2D::rectangle(0.016, 0.008), 0.02, box, {0.005, -0.007}),
+            {"circle +y", pegOnBox({0, 1, 0}, {0, 0.06, 0}, Section2D::circle(0.01, 64), 0.02, cube),
+             SectionFit::Kind::Circle},
+            {"rectangle +x off-centre",
+             pegOnBox({1, 0, 0}, {0.05, 0.01, -0.004}, Section2D::rectangle(0.016, 0.008), 0.02, box, {0.005, -0.007}),
              SectionFit::Kind::Rectangle},
             {"hexagon +z", pegOnBox({0, 0, 1}, {0.002, -0.003, 0.045}, Section2D::regular(6, 0.007, 0.2), 0.015, box),
              SectionFit::Kind::Regular},
@@ -119,7 +140,7 @@ namespace
         }
         return worst;
     }
-}  // namespace
+} // namespace
 
 TEST(VerifyPeg, AcceptsEveryGeneratedPeg)
 {
@@ -134,18 +155,22 @@ TEST(VerifyPeg, AcceptsEveryGeneratedPeg)
 
 TEST(VerifyPeg, RejectsWrongSectionsLengthsTipsAndDirections)
 {
-    const Part cap = cases()[0].part;  // circle d=20 mm, 20 mm long, +y, tip at (0, 60, 0) mm, on an 80 mm cube
+    const Part cap = cases()[0].part; // circle d=20 mm, 20 mm long, +y, tip at (0, 60, 0) mm, on an 80 mm cube
     DeclaredPeg d = cap.peg;
     d.section = Section2D::circle(0.011, 64);
-    expectRejected(cap.mesh, d, {"peg 'spigot': at 0.006 mm behind the tip the section is narrower than declared",
-                                 "lies 1.000 mm outside the material"});
+    expectRejected(cap.mesh, d,
+                   {"peg 'spigot': at 0.006 mm behind the tip the section is narrower than declared",
+                    "lies 1.000 mm outside the material"});
     d.section = Section2D::circle(0.009, 64);
-    expectRejected(cap.mesh, d, {"peg 'spigot': at 0.005 mm behind the tip the material reaches 1.000 mm beyond the declared section"});
+    expectRejected(
+        cap.mesh, d,
+        {"peg 'spigot': at 0.005 mm behind the tip the material reaches 1.000 mm beyond the declared section"});
     d = cap.peg;
-    d.length = 0.025;  // beyond the base: the cube's face
+    d.length = 0.025; // beyond the base: the cube's face
     expectRejected(cap.mesh, d, {"at 20.005 mm behind the tip the material reaches", "beyond the declared section"});
-    d.length = 0.015;  // the section goes on
-    expectRejected(cap.mesh, d, {"the section goes on unchanged past the declared length 15.000 mm: the peg is 20.000 mm long"});
+    d.length = 0.015; // the section goes on
+    expectRejected(cap.mesh, d,
+                   {"the section goes on unchanged past the declared length 15.000 mm: the peg is 20.000 mm long"});
     // tips: 5 mm in (the peg goes on beyond it), 5 mm out (in the air), 3 mm aside
     d = moved(cap.peg, {0, 0, 0.005});
     d.length = 0.015;
@@ -153,7 +178,8 @@ TEST(VerifyPeg, RejectsWrongSectionsLengthsTipsAndDirections)
     expectRejected(cap.mesh, moved(cap.peg, {0, 0, -0.005}),
                    {"at 0.005 mm behind the tip there is no material on the peg's axis",
                     "(material there starts 5.000 mm behind the tip)"});
-    expectRejected(cap.mesh, moved(cap.peg, {0.003, 0, 0}), {"the material reaches 3.000 mm beyond the declared section"});
+    expectRejected(cap.mesh, moved(cap.peg, {0.003, 0, 0}),
+                   {"the material reaches 3.000 mm beyond the declared section"});
     // directions: reversed (into the part), sideways (+x at the tip)
     d = cap.peg;
     d.frame = frameFromAxis(Eigen::Vector3d::UnitY(), cap.peg.frame.translation());
@@ -189,11 +215,14 @@ TEST(VerifyPeg, EveryGeneratedPegRejectsItsWrongSizesAndLengths)
             // a scaled non-convex outline is not a superset of the true one (a U's gap grows too): either message
             const bool nonConvex = c.kind == SectionFit::Kind::NonConvex;
             expectRejected(c.part.mesh, d,
-                           {nonConvex ? "behind the tip the" : f > 1 ? "the section is narrower than declared" : "beyond the declared section"});
+                           {nonConvex ? "behind the tip the"
+                            : f > 1   ? "the section is narrower than declared"
+                                      : "beyond the declared section"});
         }
         d = truth;
         d.length = truth.length + 0.005;
-        expectRejected(c.part.mesh, d, {c.part.shoulder ? "beyond the declared section" : "there is no material on the peg's axis"});
+        expectRejected(c.part.mesh, d,
+                       {c.part.shoulder ? "beyond the declared section" : "there is no material on the peg's axis"});
         d.length = 0.5 * truth.length;
         expectRejected(c.part.mesh, d, {"the section goes on unchanged past the declared length"});
     }
@@ -201,17 +230,17 @@ TEST(VerifyPeg, EveryGeneratedPegRejectsItsWrongSizesAndLengths)
 
 TEST(VerifyPeg, NonConvexSectionsMustMatch)
 {
-    const Part c = cases()[3].part;  // the cross on -y
+    const Part c = cases()[3].part; // the cross on -y
     DeclaredPeg d = c.peg;
-    d.section = c.peg.section.rotated(M_PI / 8);  // the arms turned: both wider and narrower than the mesh
+    d.section = c.peg.section.rotated(M_PI / 8); // the arms turned: both wider and narrower than the mesh
     expectRejected(c.mesh, d, {"peg 'spigot': at 0.0", "beyond the declared section"});
-    d.section = Section2D::rectangle(0.018, 0.018);  // the cross's bounding square
+    d.section = Section2D::rectangle(0.018, 0.018); // the cross's bounding square
     expectRejected(c.mesh, d, {"the section is narrower than declared"});
-    const Part u = cases()[4].part;  // the U, tilted
+    const Part u = cases()[4].part; // the U, tilted
     d = u.peg;
-    d.section = Section2D::rectangle(0.016, 0.012);  // the U with its gap filled (centred on the U's centroid)
+    d.section = Section2D::rectangle(0.016, 0.012); // the U with its gap filled (centred on the U's centroid)
     expectRejected(u.mesh, d, {"at 0.005 mm behind the tip there is no material on the peg's axis"});
-    d = moved(u.peg, {0.0, 0.001, 0.0});  // the U 1 mm aside
+    d = moved(u.peg, {0.0, 0.001, 0.0}); // the U 1 mm aside
     expectRejected(u.mesh, d, {"the material reaches 1.000 mm beyond the declared section"});
 }
 
@@ -308,7 +337,8 @@ TEST(DetectPegs, BoltShankShroudedPinAndChamferedTip)
     // A hex-head bolt (the issue's: head 13 mm across flats, shank d 7.8 mm, 20 mm long) pointing +z: the shank is
     // the peg, on the head as its shoulder; the head is not a peg (the shank behind it is narrower).
     const Eigen::Isometry3d f = frameFromAxis(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, 0.02));
-    TriangleMesh bolt = makePrism(Section2D::circle(0.0039, 48), 0.02).transformed(f * Eigen::Translation3d(0, 0, 0.01));
+    TriangleMesh bolt =
+        makePrism(Section2D::circle(0.0039, 48), 0.02).transformed(f * Eigen::Translation3d(0, 0, 0.01));
     bolt.append(makePrism(Section2D::regular(6, 0.0065 / std::cos(M_PI / 6), 0.0), 0.005)
                     .transformed(f * Eigen::Translation3d(0, 0, 0.0225)));
     const std::vector<DetectedPeg> shank = detectPegs(bolt);
@@ -322,7 +352,8 @@ TEST(DetectPegs, BoltShankShroudedPinAndChamferedTip)
     EXPECT_TRUE(shank[0].shoulder);
 
     // A pin standing in a pocket (a connector's pin in its shroud): the shroud beside the tip leaves it free.
-    TriangleMesh shroud = makeBlockWithHoles({0.03, 0.03, 0.02}, {feature_test::cut("pocket", Section2D::circle(0.007, 48), {0, 0}, 0.012)});
+    TriangleMesh shroud = makeBlockWithHoles(
+        {0.03, 0.03, 0.02}, {feature_test::cut("pocket", Section2D::circle(0.007, 48), {0, 0}, 0.012)});
     DeclaredPeg pin;
     pin.name = "pin";
     pin.frame = frameFromAxis(-Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, 0.006));
@@ -344,7 +375,8 @@ TEST(DetectPegs, BoltShankShroudedPinAndChamferedTip)
     tipped.length = 0.018;
     Eigen::Isometry3d flip = Eigen::Isometry3d::Identity();
     flip.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    TriangleMesh part = makeTippedPrism(tipped.section, 0.02, 0.002).transformed(tipped.frame * Eigen::Translation3d(0, 0, 0.008) * flip);
+    TriangleMesh part = makeTippedPrism(tipped.section, 0.02, 0.002)
+                            .transformed(tipped.frame * Eigen::Translation3d(0, 0, 0.008) * flip);
     part.append(makeBox({0.08, 0.08, 0.08}).transformed(tipped.frame * Eigen::Translation3d(0, 0, 0.018 + 0.04)));
     EXPECT_TRUE(verifyPeg(part, tipped).shoulder);
     const std::vector<DetectedPeg> lead = detectPegs(part);
@@ -354,14 +386,17 @@ TEST(DetectPegs, BoltShankShroudedPinAndChamferedTip)
     EXPECT_NEAR((lead[0].frame.translation() - tipped.frame.translation()).norm(), 0.0, 1e-9);
     EXPECT_NEAR(lead[0].length, 0.018, 1e-9);
     // declaring the tip at the cone's apex: the cone is not the section
-    expectRejected(part, moved(tipped, {0, 0, -0.002}), {"at 0.003 mm behind the tip the section is narrower than declared: the declared outline lies 4.99"});
+    expectRejected(
+        part, moved(tipped, {0, 0, -0.002}),
+        {"at 0.003 mm behind the tip the section is narrower than declared: the declared outline lies 4.99"});
 }
 
 TEST(ExternalPegs, FactoryAndAghPegsVerifyAsBarePrisms)
 {
     // The Factory round peg: d=7.995 mm, 50 mm long (factory_asset_info_insertion.yaml), with a 0.5 mm chamfer at
     // each end: the constant section runs from z=0.5 to 49.5 mm.
-    const TriangleMesh round = loadMeshFile(feature_test::sharedDir() + "/external/isaacgymenvs-factory/factory_round_peg_8mm_tight.obj");
+    const TriangleMesh round =
+        loadMeshFile(feature_test::sharedDir() + "/external/isaacgymenvs-factory/factory_round_peg_8mm_tight.obj");
     DeclaredPeg d;
     d.name = "factory";
     d.frame = frameFromAxis(Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, 0.0005));
@@ -369,7 +404,7 @@ TEST(ExternalPegs, FactoryAndAghPegsVerifyAsBarePrisms)
     d.length = 0.049;
     EXPECT_FALSE(verifyPeg(round, d).shoulder);
     DeclaredPeg wrong = d;
-    wrong.section = Section2D::circle(0.0081 / 2, 64);  // the hole's diameter
+    wrong.section = Section2D::circle(0.0081 / 2, 64); // the hole's diameter
     expectRejected(round, wrong, {"the section is narrower than declared"});
     const std::vector<DetectedPeg> found = detectPegs(round);
     ASSERT_EQ(found.size(), 1u);
@@ -379,11 +414,27 @@ TEST(ExternalPegs, FactoryAndAghPegsVerifyAsBarePrisms)
     EXPECT_NEAR(found[0].length, 0.049, 1e-6);
     EXPECT_NEAR((found[0].frame.translation() - d.frame.translation()).norm(), 0.0, 1e-5);
     // The AGH square peg: 100 mm long, a bare prism.
-    const TriangleMesh agh = loadMeshFile(feature_test::sharedDir() + "/external/agh-ceai-scene_props/pegs/4gon_peg.stl", 0.001);
+    const TriangleMesh agh =
+        loadMeshFile(feature_test::sharedDir() + "/external/agh-ceai-scene_props/pegs/4gon_peg.stl", 0.001);
     const std::vector<DetectedPeg> square = detectPegs(agh);
     ASSERT_EQ(square.size(), 1u);
     std::printf("agh: %s\n", square[0].describe().c_str());
     EXPECT_EQ(square[0].section.sides, 4);
     EXPECT_NEAR(square[0].length, 0.1, 1e-4);
     EXPECT_FALSE(verifyPeg(agh, square[0].declared()).shoulder);
+}
+
+TEST(ExternalPegs, NoPegOnTheExternalSockets)
+{
+    // An open mesh with split faces (Factory) and a board with four holes (AGH): no protrusion anywhere.
+    const std::string ext = feature_test::sharedDir() + "/external/";
+    for (const auto &f : {std::make_pair(ext + "isaacgymenvs-factory/factory_round_hole_8mm_subdiv_3x.obj", 1.0),
+                          std::make_pair(ext + "isaacgymenvs-factory/factory_rectangular_hole_8mm_subdiv_3x.obj", 1.0),
+                          std::make_pair(ext + "agh-ceai-scene_props/holes/insertion_box_t5mm.stl", 0.001)})
+    {
+        const std::vector<DetectedPeg> pegs = detectPegs(loadMeshFile(f.first, f.second));
+        for (const auto &p : pegs)
+            std::printf("%s: %s\n", f.first.c_str(), p.describe().c_str());
+        EXPECT_TRUE(pegs.empty()) << f.first;
+    }
 }

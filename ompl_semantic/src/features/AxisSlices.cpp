@@ -13,7 +13,7 @@ namespace ompl_semantic
         {
             /** Above this many vertex levels along an axis, the axis is cut into this many equal intervals. */
             constexpr std::size_t kMaxIntervals = 96;
-        }  // namespace
+        } // namespace
 
         namespace detail
         {
@@ -84,7 +84,8 @@ namespace ompl_semantic
 
             char *fmt3(char *buf, std::size_t n, const Eigen::Vector3d &v, double scale)
             {
-                std::snprintf(buf, n, "(%.4g, %.4g, %.4g)", v.x() * scale + 0.0, v.y() * scale + 0.0, v.z() * scale + 0.0);
+                std::snprintf(buf, n, "(%.4g, %.4g, %.4g)", v.x() * scale + 0.0, v.y() * scale + 0.0,
+                              v.z() * scale + 0.0);
                 return buf;
             }
 
@@ -104,6 +105,6 @@ namespace ompl_semantic
                 }
                 return best;
             }
-        }  // namespace detail
-    }  // namespace features
-}  // namespace ompl_semantic
+        } // namespace detail
+    }     // namespace features
+} // namespace ompl_semantic

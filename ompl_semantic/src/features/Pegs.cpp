@@ -28,14 +28,15 @@ namespace ompl_semantic
 
             /** The largest value of \a f over the outline of \a poly, sampled along each edge every \a step (at most
                 64 samples an edge, its ends included): a notch narrower than 1/64 of an edge can be missed. */
-            double maxAlong(const std::vector<Eigen::Vector2d> &poly, const std::function<double(const Eigen::Vector2d &)> &f,
-                            double step)
+            double maxAlong(const std::vector<Eigen::Vector2d> &poly,
+                            const std::function<double(const Eigen::Vector2d &)> &f, double step)
             {
                 double best = -std::numeric_limits<double>::infinity();
                 for (std::size_t i = 0; i < poly.size(); ++i)
                 {
                     const Eigen::Vector2d &a = poly[i], &b = poly[(i + 1) % poly.size()];
-                    const int n = static_cast<int>(std::clamp(std::ceil((b - a).norm() / std::max(step, 1e-12)), 1.0, 64.0));
+                    const int n =
+                        static_cast<int>(std::clamp(std::ceil((b - a).norm() / std::max(step, 1e-12)), 1.0, 64.0));
                     for (int k = 0; k < n; ++k)
                         best = std::max(best, f(a + (b - a) * (static_cast<double>(k) / n)));
                 }
@@ -45,19 +46,22 @@ namespace ompl_semantic
             /** How far a loop reaches outside a section (negative when it lies inside). */
             double beyond(const Loop2D &loop, const Section2D &sec, double step)
             {
-                return maxAlong(loop, [&](const Eigen::Vector2d &p) { return -sec.signedDistance(p); }, step);
+                return maxAlong(
+                    loop, [&](const Eigen::Vector2d &p) { return -sec.signedDistance(p); }, step);
             }
 
             /** How far a loop reaches into a section (negative when it stays outside). */
             double into(const Loop2D &loop, const Section2D &sec, double step)
             {
-                return maxAlong(loop, [&](const Eigen::Vector2d &p) { return sec.signedDistance(p); }, step);
+                return maxAlong(
+                    loop, [&](const Eigen::Vector2d &p) { return sec.signedDistance(p); }, step);
             }
 
             /** How far the section's outline lies outside a material loop (negative when the loop covers it). */
             double uncovered(const Section2D &sec, const Loop2D &loop, double step)
             {
-                return maxAlong(sec.vertices, [&](const Eigen::Vector2d &p) { return -loopSignedDistance(loop, p); }, step);
+                return maxAlong(
+                    sec.vertices, [&](const Eigen::Vector2d &p) { return -loopSignedDistance(loop, p); }, step);
             }
 
             /** Checks one declared peg (see verifyPeg); depths d are along the frame's +z, from the tip face. */
@@ -65,7 +69,7 @@ namespace ompl_semantic
             {
             public:
                 PegVerifier(const TriangleMesh &mesh, const DeclaredPeg &peg, const FeatureTolerances &tol)
-                  : mesh_(mesh), peg_(peg), tol_(tol), who_("peg '" + peg.name + "'"), sec_(peg.section)
+                    : mesh_(mesh), peg_(peg), tol_(tol), who_("peg '" + peg.name + "'"), sec_(peg.section)
                 {
                     r_ = sec_.circumradius();
                     t_ = tol.length(r_);
@@ -91,6 +95,8 @@ namespace ompl_semantic
 
                 PegCheck run() const
                 {
+                    if (levels_.empty())
+                        throw FeatureError(who_ + ": the mesh is empty");
                     if (!(peg_.length > 0.0))
                         throw FeatureError(who_ + ": a peg needs a positive length");
                     if (!(r_ > 0.0))
@@ -128,7 +134,8 @@ namespace ompl_semantic
                 {
                     double cur = from;
                     int steps = 0;
-                    auto step = [&](double l) {
+                    auto step = [&](double l)
+                    {
                         if (sign * (l - cur) <= tol_.absolute)
                             return true;
                         if (++steps > kMaxWalk || !pred(0.5 * (cur + l)))
@@ -171,13 +178,15 @@ namespace ompl_semantic
                     }
                     for (const auto &l : s.loops)
                     {
-                        // over the section: bounding the material at the anchor (not a shroud's outer loop), or inside it
-                        const bool over = (s.inMaterial(anchor_) && loopContains(l, anchor_)) || into(l, sec_, delta_) > delta_;
+                        // over the section: bounding the material at the anchor (not a shroud's outer loop), or inside
+                        // it
+                        const bool over =
+                            (s.inMaterial(anchor_) && loopContains(l, anchor_)) || into(l, sec_, delta_) > delta_;
                         const double out = beyond(l, sec_, delta_);
                         if (over && out > delta_)
                             throw FeatureError(who_ + ": material " + mm(eps_) +
-                                               " beyond the tip face covers the declared section (it reaches " + mm(out) +
-                                               " beyond it): there is no free tip face there");
+                                               " beyond the tip face covers the declared section (it reaches " +
+                                               mm(out) + " beyond it): there is no free tip face there");
                     }
                 }
 
@@ -257,23 +266,24 @@ namespace ompl_semantic
                 double r_ = 0.0, t_ = 0.0, delta_ = 0.0, eps_ = 0.0, weld_ = 0.0;
                 Eigen::Vector2d anchor_{0, 0};
                 std::string axisWords_;
-                std::vector<double> levels_;  ///< frame z of the vertices, increasing, one per tolerance
+                std::vector<double> levels_; ///< frame z of the vertices, increasing, one per tolerance
             };
 
             /** A constant run of one loop found along one axis from one end of the slice stack. */
             struct Run
             {
-                std::size_t k0 = 0, k1 = 0;  ///< interval indices of the run, k0 <= k1
-                Loop2D loop;               ///< in the axis frame's xy
+                std::size_t k0 = 0, k1 = 0; ///< interval indices of the run, k0 <= k1
+                Loop2D loop;                ///< in the axis frame's xy
                 bool shoulder = false;
-                double leadIn = 0.0, tail = 0.0;  ///< lengths of the tapers beyond the tip and behind the base
+                double leadIn = 0.0, tail = 0.0; ///< lengths of the tapers beyond the tip and behind the base
             };
 
             /** Finds the runs of one axis (see detectPegs). Intervals are indexed from the end being walked. */
             class RunFinder
             {
             public:
-                RunFinder(const detail::AxisSlices &s, const FeatureTolerances &tol) : s_(s), tol_(tol), m_(s.mid.size())
+                RunFinder(const detail::AxisSlices &s, const FeatureTolerances &tol)
+                    : s_(s), tol_(tol), m_(s.mid.size())
                 {
                     constant_.resize(m_);
                     solid_.resize(m_);
@@ -287,7 +297,8 @@ namespace ompl_semantic
                             // no cavity inside: loops do not cross, so a smaller cavity with a vertex inside is inside
                             bool solid = sl.outer[i];
                             for (std::size_t j = 0; j < sl.loops.size() && solid; ++j)
-                                solid = sl.outer[j] || j == i || std::abs(loopArea(sl.loops[j])) >= std::abs(loopArea(sl.loops[i])) ||
+                                solid = sl.outer[j] || j == i ||
+                                        std::abs(loopArea(sl.loops[j])) >= std::abs(loopArea(sl.loops[i])) ||
                                         !loopContains(sl.loops[i], sl.loops[j].front());
                             solid_[k].push_back(solid);
                         }
@@ -359,7 +370,8 @@ namespace ompl_semantic
                     return true;
                 }
 
-                /** Beyond the tip (the intervals before \a j0 from the end) nothing lies over \a l but tapers within it. */
+                /** Beyond the tip (the intervals before \a j0 from the end) nothing lies over \a l but tapers within
+                 * it. */
                 bool tipFree(std::size_t j0, bool low, const Loop2D &l) const
                 {
                     for (std::size_t j = 0; j < j0; ++j)
@@ -405,7 +417,7 @@ namespace ompl_semantic
                 const detail::AxisSlices &s_;
                 const FeatureTolerances &tol_;
                 const std::size_t m_;
-                std::vector<std::vector<bool>> constant_, solid_;  ///< per interval, per loop of its middle slice
+                std::vector<std::vector<bool>> constant_, solid_; ///< per interval, per loop of its middle slice
             };
 
             /** The peg of a run: its frame per the DeclaredPeg convention and its section in that frame. */
@@ -426,7 +438,7 @@ namespace ompl_semantic
                 p.shoulder = r.shoulder;
                 return p;
             }
-        }  // namespace
+        } // namespace
 
         PegCheck verifyPeg(const TriangleMesh &mesh, const DeclaredPeg &peg, const FeatureTolerances &tol)
         {
@@ -437,7 +449,8 @@ namespace ompl_semantic
         {
             char a[96], o[96], buf[512];
             // rounding noise of the frames (1e-16 m) printed as 0
-            const Eigen::Vector3d tip = frame.translation().unaryExpr([](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; });
+            const Eigen::Vector3d tip =
+                frame.translation().unaryExpr([](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; });
             const Eigen::Vector3d dir = direction().unaryExpr([](double v) { return std::abs(v) < 1e-12 ? 0.0 : v; });
             std::snprintf(buf, sizeof buf, "%s: axis %s tip at %s mm, %s, length %s, %s", name.c_str(),
                           detail::fmt3(a, sizeof a, dir, 1.0), detail::fmt3(o, sizeof o, tip, 1000.0),
@@ -476,7 +489,7 @@ namespace ompl_semantic
                             continue;
                         }
                         if (!low)
-                            continue;  // a whole body is found from both ends: the low pass decides
+                            continue; // a whole body is found from both ends: the low pass decides
                         const double len = s.hi[r.k1] - s.lo[r.k0];
                         whole.emplace_back(len, pegOfRun(s, axes[a].axis, r, true, tol));
                         // The ends differ when one has a longer lead-in (a tip, a chamfer): then both are pegs.
@@ -491,20 +504,22 @@ namespace ompl_semantic
             for (const auto &w : whole)
                 if (w.first >= longest - t)
                     pegs.push_back(w.second);
-            std::sort(pegs.begin(), pegs.end(), [](const DetectedPeg &a, const DetectedPeg &b) {
-                const Eigen::Vector3d pa = a.frame.translation(), pb = b.frame.translation();
-                for (int i = 0; i < 3; ++i)
-                    if (std::abs(pa[i] - pb[i]) > 1e-6)
-                        return pa[i] < pb[i];
-                const Eigen::Vector3d da = a.direction(), db = b.direction();
-                for (int i = 0; i < 3; ++i)
-                    if (std::abs(da[i] - db[i]) > 1e-9)
-                        return da[i] < db[i];
-                return false;
-            });
+            std::sort(pegs.begin(), pegs.end(),
+                      [](const DetectedPeg &a, const DetectedPeg &b)
+                      {
+                          const Eigen::Vector3d pa = a.frame.translation(), pb = b.frame.translation();
+                          for (int i = 0; i < 3; ++i)
+                              if (std::abs(pa[i] - pb[i]) > 1e-6)
+                                  return pa[i] < pb[i];
+                          const Eigen::Vector3d da = a.direction(), db = b.direction();
+                          for (int i = 0; i < 3; ++i)
+                              if (std::abs(da[i] - db[i]) > 1e-9)
+                                  return da[i] < db[i];
+                          return false;
+                      });
             for (std::size_t i = 0; i < pegs.size(); ++i)
                 pegs[i].name = "peg" + std::to_string(i + 1);
             return pegs;
         }
-    }  // namespace features
-}  // namespace ompl_semantic
+    } // namespace features
+} // namespace ompl_semantic

@@ -21,14 +21,14 @@ namespace ompl_semantic
             /** \brief Origin at the centre of the tip face; z = -direction (out of a hole once the peg is in it: the
                 frame of the hole it enters), x and y as frameFromAxis(-direction, tip) gives them. */
             Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
-            Section2D section;    ///< in the frame's xy plane, centred on the origin (rotation already applied)
-            double length = 0.0;  ///< from the tip face back along +z of the frame (into the part)
+            Section2D section;   ///< in the frame's xy plane, centred on the origin (rotation already applied)
+            double length = 0.0; ///< from the tip face back along +z of the frame (into the part)
         };
 
         /** \brief What the mesh says of a declared peg. */
         struct PegCheck
         {
-            bool shoulder = false;  ///< material wider than the section just behind the peg's base
+            bool shoulder = false; ///< material wider than the section just behind the peg's base
         };
 
         /** \brief Checks a declared peg against the mesh.
@@ -50,10 +50,10 @@ namespace ompl_semantic
         /** \brief A peg found in a mesh (PegFeature is the whole-body prism of inferPeg). */
         struct DetectedPeg
         {
-            std::string name;         ///< peg1, peg2, ... in order of tip centres by x, then y, then z
-            Eigen::Isometry3d frame;  ///< as DeclaredPeg::frame
-            SectionFit section;       ///< centred, in the frame's xy
-            double length = 0.0;      ///< of the constant section, from the tip face to the base
+            std::string name;        ///< peg1, peg2, ... in order of tip centres by x, then y, then z
+            Eigen::Isometry3d frame; ///< as DeclaredPeg::frame
+            SectionFit section;      ///< centred, in the frame's xy
+            double length = 0.0;     ///< of the constant section, from the tip face to the base
             bool shoulder = false;
             /** \brief The pointing direction (out of the tip face): -z of the frame. */
             Eigen::Vector3d direction() const { return -frame.linear().col(2); }
@@ -78,5 +78,5 @@ namespace ompl_semantic
             and base are then placed to one interval.
             \throws FeatureError when the mesh has no candidate axis. */
         std::vector<DetectedPeg> detectPegs(const TriangleMesh &mesh, const FeatureTolerances &tol = {});
-    }  // namespace features
-}  // namespace ompl_semantic
+    } // namespace features
+} // namespace ompl_semantic

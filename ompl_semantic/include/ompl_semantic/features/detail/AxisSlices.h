@@ -20,11 +20,11 @@ namespace ompl_semantic
                 when there are more levels), each sliced near its quarter points and at its middle. */
             struct AxisSlices
             {
-                Eigen::Isometry3d frame;  ///< frameFromAxis(axis): the slices are in its xy coordinates
+                Eigen::Isometry3d frame; ///< frameFromAxis(axis): the slices are in its xy coordinates
                 std::vector<double> lo, hi;
                 std::vector<Slice> q1, mid, q3;
                 double zMin = 0.0, zMax = 0.0;
-                std::size_t open = 0;  ///< slices with open chains
+                std::size_t open = 0; ///< slices with open chains
             };
 
             /** \brief Slices \a mesh along \a axis (see AxisSlices). */
@@ -44,6 +44,6 @@ namespace ompl_semantic
 
             /** \brief "(x, y, z)" with 4 significant digits, each coordinate times \a scale. */
             char *fmt3(char *buf, std::size_t n, const Eigen::Vector3d &v, double scale);
-        }  // namespace detail
-    }  // namespace features
-}  // namespace ompl_semantic
+        } // namespace detail
+    }     // namespace features
+} // namespace ompl_semantic
