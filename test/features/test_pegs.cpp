@@ -72,6 +72,32 @@ namespace
                                    {-0.008, 0.006}});
     }
 
+    /** A solid of revolution about z (one closed mesh, as a CAD export of a turned part): \a profile is (r, z) from
+        the axis at the bottom up the outside to the axis at the top; \a n segments around. */
+    TriangleMesh lathe(const std::vector<Eigen::Vector2d> &profile, int n)
+    {
+        TriangleMesh m;
+        std::vector<int> first; // first vertex of each profile point's ring (one vertex on the axis)
+        for (const auto &p : profile)
+        {
+            first.push_back(static_cast<int>(m.vertices.size()));
+            const int k = p.x() > 0.0 ? n : 1;
+            for (int i = 0; i < k; ++i)
+                m.vertices.emplace_back(p.x() * std::cos(2 * M_PI * i / n), p.x() * std::sin(2 * M_PI * i / n), p.y());
+        }
+        auto at = [&](std::size_t j, int i) { return profile[j].x() > 0.0 ? first[j] + (i % n) : first[j]; };
+        for (std::size_t j = 0; j + 1 < profile.size(); ++j)
+            for (int i = 0; i < n; ++i)
+            {
+                const int a = at(j, i), b = at(j, i + 1), c = at(j + 1, i + 1), d = at(j + 1, i);
+                if (a != b)
+                    m.triangles.push_back({a, b, c});
+                if (c != d)
+                    m.triangles.push_back({a, c, d});
+            }
+        return m;
+    }
+
     Eigen::Vector3d tilted()
     {
         return Eigen::Vector3d(1, -2, 2).normalized();
@@ -183,7 +209,7 @@ TEST(VerifyPeg, RejectsWrongSectionsLengthsTipsAndDirections)
     // directions: reversed (into the part), sideways (+x at the tip)
     d = cap.peg;
     d.frame = frameFromAxis(Eigen::Vector3d::UnitY(), cap.peg.frame.translation());
-    expectRejected(cap.mesh, d, {"the section goes on beyond the declared tip face: the tip is 20.000 mm further out"});
+    expectRejected(cap.mesh, d, {"at 0.005 mm behind the tip there is no material on the peg's axis"});
     d.frame = frameFromAxis(-Eigen::Vector3d::UnitX(), cap.peg.frame.translation());
     expectRejected(cap.mesh, d, {"peg 'spigot'"});
     // no peg: the middle of the cube's -x face
@@ -389,6 +415,51 @@ TEST(DetectPegs, BoltShankShroudedPinAndChamferedTip)
     expectRejected(
         part, moved(tipped, {0, 0, -0.002}),
         {"at 0.003 mm behind the tip the section is narrower than declared: the declared outline lies 4.99"});
+}
+
+TEST(DetectPegs, TurnedPinWithAChamferedBaseInOneMesh)
+{
+    // A pin d=8 mm, 10 mm long, widening by a 1 mm chamfer into a d=24 mm collar: one closed mesh.
+    const TriangleMesh m =
+        lathe({{0, 0}, {0.004, 0}, {0.004, 0.01}, {0.005, 0.011}, {0.012, 0.011}, {0.012, 0.016}, {0, 0.016}}, 48);
+    ASSERT_TRUE(m.isWatertight());
+    const std::vector<DetectedPeg> pegs = detectPegs(m);
+    for (const auto &p : pegs)
+        std::printf("turned: %s\n", p.describe().c_str());
+    ASSERT_EQ(pegs.size(), 1u);
+    EXPECT_LT(angleDeg(pegs[0].direction(), -Eigen::Vector3d::UnitZ()), 1e-6);
+    EXPECT_NEAR(pegs[0].frame.translation().norm(), 0.0, 1e-9);
+    EXPECT_NEAR(pegs[0].length, 0.01, 1e-9);
+    EXPECT_NEAR(pegs[0].section.radius, 0.004, 1e-9);
+    EXPECT_TRUE(pegs[0].shoulder);
+    EXPECT_TRUE(verifyPeg(m, pegs[0].declared()).shoulder) << "the chamfer widens beyond the section";
+}
+
+TEST(DetectPegs, TurnedPinWithAFineFilletAtItsBase)
+{
+    // A 1 mm fillet in 16 facets between the pin (d=8 mm, 10 mm) and the collar: its first facets widen the section
+    // by less than the length tolerance, so the measured length may include them (up to 0.1 mm here).
+    std::vector<Eigen::Vector2d> profile{{0, 0}, {0.004, 0}, {0.004, 0.01}};
+    for (int i = 1; i <= 16; ++i)
+    {
+        const double th = M_PI - 0.5 * M_PI * i / 16; // centre (5, 10) mm, radius 1 mm, from (4, 10) to (5, 11)
+        profile.emplace_back(0.005 + 0.001 * std::cos(th), 0.01 + 0.001 * std::sin(th));
+    }
+    profile.insert(profile.end(), {{0.012, 0.011}, {0.012, 0.016}, {0, 0.016}});
+    const TriangleMesh m = lathe(profile, 48);
+    const std::vector<DetectedPeg> pegs = detectPegs(m);
+    for (const auto &p : pegs)
+        std::printf("filleted: %s\n", p.describe().c_str());
+    ASSERT_EQ(pegs.size(), 1u);
+    EXPECT_NEAR(pegs[0].length, 0.01, 1e-4);
+    EXPECT_TRUE(pegs[0].shoulder);
+    EXPECT_TRUE(verifyPeg(m, pegs[0].declared()).shoulder);
+    // Declared to where the fillet starts: the first facet is within the tolerance of the section, so the mesh says
+    // the peg is longer, as detectPegs measures it.
+    DeclaredPeg exact = pegs[0].declared();
+    exact.length = 0.01;
+    expectRejected(m, exact,
+                   {"the section goes on unchanged past the declared length 10.000 mm: the peg is 10.098 mm long"});
 }
 
 TEST(ExternalPegs, FactoryAndAghPegsVerifyAsBarePrisms)

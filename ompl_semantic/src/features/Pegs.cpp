@@ -119,13 +119,37 @@ namespace ompl_semantic
                     return a;
                 }
 
-                /** The material loop around the centre is the declared section. */
-                bool sameSection(const Slice &s) const
+                /** The material loop around the anchor of \a s, or null. */
+                const Loop2D *around(const Slice &s) const
                 {
-                    if (!s.inMaterial(anchor_))
+                    return s.inMaterial(anchor_) ? &s.loops[detail::innermost(s, anchor_)] : nullptr;
+                }
+
+                /** At depth \a d the material loop around the anchor is \a ref (as detectPegs compares loops). */
+                bool unchanged(double d, const Loop2D &ref) const
+                {
+                    const Slice s = at(d);
+                    const Loop2D *l = around(s);
+                    return l && detail::sameLoop(*l, ref, tol_);
+                }
+
+                /** The measured section at \a from (seen from inside the peg) goes on over the whole next level
+                    interval in direction \a sign: then the declared end is not where the section ends. */
+                bool goesOn(double from, int sign, Loop2D &ref) const
+                {
+                    const Slice inside = at(from - sign * std::min(t_, 0.25 * peg_.length));
+                    const Loop2D *l = around(inside);
+                    if (!l)
                         return false;
-                    const Loop2D &l = s.loops[detail::innermost(s, anchor_)];
-                    return beyond(l, sec_, delta_) <= delta_ && uncovered(sec_, l, delta_) <= narrowAllowance(l);
+                    ref = *l;
+                    double next = std::numeric_limits<double>::quiet_NaN();
+                    for (double v : levels_)
+                        if (sign * (v - from) > tol_.absolute && !(sign * (v - next) >= 0.0))
+                            next = v;
+                    if (std::isnan(next))
+                        return unchanged(from + sign * eps_, ref);
+                    const double e = std::min(t_, 0.25 * std::abs(next - from));
+                    return unchanged(0.5 * (from + next), ref) && unchanged(next - sign * e, ref);
                 }
 
                 /** From \a from, level by level in direction \a sign, while \a pred holds at the middle of each level
@@ -170,9 +194,10 @@ namespace ompl_semantic
                 void checkTip() const
                 {
                     const Slice s = at(-eps_);
-                    if (sameSection(at(probe(0.0, -1))))
+                    Loop2D ref;
+                    if (goesOn(0.0, -1, ref))
                     {
-                        const double out = walk(0.0, -1, [&](double d) { return sameSection(at(d)); });
+                        const double out = walk(0.0, -1, [&](double d) { return unchanged(d, ref); });
                         throw FeatureError(who_ + ": the section goes on beyond the declared tip face: the tip is " +
                                            mm(-out) + " further out");
                     }
@@ -246,15 +271,29 @@ namespace ompl_semantic
                 {
                     const double d = peg_.length + eps_;
                     const Slice s = at(d);
-                    if (sameSection(at(probe(peg_.length, 1))))
+                    Loop2D ref;
+                    if (goesOn(peg_.length, 1, ref))
                     {
-                        const double end = walk(peg_.length, 1, [&](double z) { return sameSection(at(z)); });
+                        const double end = walk(peg_.length, 1, [&](double z) { return unchanged(z, ref); });
                         throw FeatureError(who_ + ": the section goes on unchanged past the declared length " +
                                            mm(peg_.length) + ": the peg is " + mm(end) + " long");
                     }
+                    // Material beyond the measured section (just inside the tip, as detectPegs compares with the loop
+                    // where its run starts; not the declared one, whose facets are allowed for), just behind the base
+                    // and in the middle of the next level interval: a chamfer or a fillet at the base widens by less
+                    // than the tolerance within eps.
                     PegCheck c;
-                    for (const auto &l : s.loops)
-                        c.shoulder = c.shoulder || beyond(l, sec_, delta_) > delta_;
+                    const Slice inside = at(std::min(t_, 0.25 * peg_.length));
+                    const Loop2D *base = around(inside);
+                    if (!base)
+                        return c; // checkSlice has reported it
+                    const double margin = 4.0 * tol_.length(detail::loopReach(*base));
+                    for (const Slice &b : {s, at(probe(peg_.length, 1))})
+                        for (const auto &l : b.loops)
+                            c.shoulder = c.shoulder ||
+                                         maxAlong(
+                                             l, [&](const Eigen::Vector2d &p) { return -loopSignedDistance(*base, p); },
+                                             delta_) > margin;
                     return c;
                 }
 
