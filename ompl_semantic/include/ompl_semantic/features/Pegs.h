@@ -33,16 +33,21 @@ namespace ompl_semantic
 
         /** \brief Checks a declared peg against the mesh.
             - Beyond the tip face (the frame's z = -eps) no material covers the section: there may be material beside
-              it (a shroud) and a lead-in within the section (a chamfer, a rounded or conical tip), but not the
-              section itself (then the peg goes on: the message says how far).
+              it (a shroud) and a lead-in within the section (a chamfer, a rounded or conical tip), but the section
+              measured just inside the tip must not go on over the next vertex level interval beyond it (then the
+              message says how much further out the tip is).
             - From the tip to \a length every slice (z = +d, d in (0, length), near both ends of every vertex level
-              interval and at its middle, at most 96 intervals) has material at the centre, and the material loop
-              around the centre is the declared section within the tolerance (plus the facets of a declared circle
-              and of a tessellated circle in the mesh, as verifyHole allows): not wider, not narrower, with no other
-              boundary inside the section.
-            - Just behind the base (d = length + eps): material reaching beyond the section is a shoulder; nothing,
-              or a tail within the section (a chamfer at the far end of a bare prism), is no shoulder; the section
-              going on unchanged is an error saying how long the peg really is.
+              interval and at its middle, at most 96 intervals) has material at the centre (at an interior point of
+              the section when its centre lies outside it, as a U's), and the material loop around it is the
+              declared section within the tolerance (plus the facets of a declared circle and of a tessellated circle
+              in the mesh, as verifyHole allows): not wider, not narrower, with no other boundary inside the section.
+            - Behind the base: the section measured just inside the base going on over the next level interval is an
+              error saying how long the peg really is; material reaching beyond the section measured at the tip (by
+              four length tolerances), just behind the base or in the middle of the next level interval, is a
+              shoulder; nothing, or a tail within the section (a chamfer at the far end of a bare prism), is none.
+            Sections are compared with each other as detectPegs compares them, so a detected peg verifies as
+            declared. A fine fillet at the base whose first facets widen the section by less than the tolerance
+            counts as part of the peg (its length then includes them).
             \throws FeatureError with a message in mm saying where it contradicts the mesh, e.g. "peg 'spigot': at
             4.000 mm behind the tip the material reaches 2.500 mm beyond the declared section". */
         PegCheck verifyPeg(const TriangleMesh &mesh, const DeclaredPeg &peg, const FeatureTolerances &tol = {});
