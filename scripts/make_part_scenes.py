@@ -608,7 +608,9 @@ def write_config(name, what, action, obj, reference):
         f.write("# Parts, not prisms (issue 23): %s.\n" % what)
         f.write("# Run: ompl-semantic bench config/parts/%s.yaml --out out/parts/%s\n" % (name, name))
         f.write("scene: ../../scenes/parts/%s/scene.yaml\nactions:\n" % name)
-        f.write("  - {id: %s, identity: insert, object: %s, reference: %s}\n" % (action, obj, reference))
+        # ShapeAligned: the peg's roll matches the hole's (as config/generality does for its non-round pegs).
+        f.write("  - {id: %s, identity: insert, object: %s, reference: %s, constraints: [shape_aligned]}\n"
+                % (action, obj, reference))
         f.write("planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}\n")
         f.write("campaign:\n  runs: 20\n  time: 60\n  memory: 4096\n  seed: 1\n  planners:\n")
         f.write("    - {strategy: GTO}\n    - {strategy: GO}\n    - {planner: RRTConnect}\n    - {planner: KPIECE1}\n")

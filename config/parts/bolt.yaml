@@ -3,7 +3,7 @@
 # Run: ompl-semantic bench config/parts/bolt.yaml --out out/parts/bolt
 scene: ../../scenes/parts/bolt/scene.yaml
 actions:
-  - {id: insert_bolt, identity: insert, object: bolt, reference: plate}
+  - {id: insert_bolt, identity: insert, object: bolt, reference: plate, constraints: [shape_aligned]}
 planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}
 campaign:
   runs: 20

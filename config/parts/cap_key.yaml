@@ -3,7 +3,7 @@
 # Run: ompl-semantic bench config/parts/cap_key.yaml --out out/parts/cap_key
 scene: ../../scenes/parts/cap_key/scene.yaml
 actions:
-  - {id: insert_cap, identity: insert, object: cap, reference: socket}
+  - {id: insert_cap, identity: insert, object: cap, reference: socket, constraints: [shape_aligned]}
 planning: {strategy: GTO, planner: RRTConnect, time: 60, seed: 1}
 campaign:
   runs: 20

@@ -29,6 +29,11 @@ relations:
   - "through_hole(place: id)"                                      # a hole open at both ends
   - "occupies(body: id, place: id)"                                # a body of the scene lies (partly) inside a hole
   - "section_width(object: id, metres: number)"                     # smallest caliper width of a prism-like body's section
+  # the pegs of a part (a cap's spigot, a bolt's shank): elements of the part with their own shape
+  - "has_peg(part: id, peg: id)"
+  - "peg_of(peg: id, part: id)"
+  - "peg_length(peg: id, metres: number)"                          # from its tip to its base (a shoulder, or the body's end)
+  - "on_shoulder(peg: id)"                                         # the part is wider behind the peg's base
 
 classes:
   RigidBody:
@@ -73,6 +78,13 @@ classes:
       - has_central_axis exactly 1
       - {property: has_opening_direction, exactly: 1}
       - {property: hole_of, exactly: 1}
+  PegFeature:
+    doc: >
+      A prismatic protrusion of a movable part that goes into a hole (a spigot, a shank, a pin), declared
+      or detected in its mesh (`pegs:`); its facts are keyed by PART_PEG. (A body of class Peg is a part.)
+    restrictions:
+      - {property: peg_of, exactly: 1}
+      - {property: has_shape, exactly: 1}
   Border:
     doc: Where two places meet, an edge of the topological graph.
     restrictions:

@@ -40,6 +40,7 @@ relations:
   - "same_direction(action: id, element: id, target: vec3)"
   - "object_element(action: id, element: id, current: vec3)"
   - "rejected_hole(action: id, place: id, reason: id)"
+  - "mating_shape(object: id, shape: id)"
   - "hole_taken(action: id, place: id)"
   - "min_clearance(place: id, metres: number)"
   - "passage_place(action: id, place: id)"
@@ -53,6 +54,15 @@ facts:
   - needs_pointing_direction(shape_aligned)
 
 rules:
+  # ---- the shape an object mates by ----
+  - id: mating_shape_peg
+    doc: a part with pegs (a cap's spigot, a bolt's shank) goes into a hole by the shape of its pegs
+    rule: mating_shape(?o, ?s) :- has_peg(?o, ?g), has_shape(?g, ?s).
+  - id: mating_shape_body
+    doc: a body without pegs is the prism itself
+    rule: mating_shape(?o, ?s) :- has_shape(?o, ?s), not has_a_peg(?o).
+  - has_a_peg(?o) :- has_peg(?o, _).
+
   # ---- goal place ----
   - id: candidate_hole
     doc: the holes of the reference body of an insert action
@@ -61,7 +71,7 @@ rules:
     doc: a free hole of the reference body, of the object's shape, into which the object fits
     rule: >-
       fitting_hole(?a, ?p) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o),
-      has_shape(?o, ?s), has_shape(?p, ?s), radial_clearance(?o, ?p, ?c), ?c > 0, not hole_taken(?a, ?p).
+      mating_shape(?o, ?s), has_shape(?p, ?s), radial_clearance(?o, ?p, ?c), ?c > 0, not hole_taken(?a, ?p).
   - id: goal_place_hole
     doc: insert into a body - every fitting hole (their union is the goal), unless a spatial constraint names one
     rule: goal_place(?a, ?p) :- fitting_hole(?a, ?p), not goal_named(?a).
@@ -86,7 +96,7 @@ rules:
     rule: rejected_hole(?a, ?p, too_small) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), same_shape(?o, ?p), radial_clearance(?o, ?p, ?c), ?c <= 0.
   - id: rejected_unknown
     rule: rejected_hole(?a, ?p, no_clearance) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), same_shape(?o, ?p), not has_clearance(?o, ?p).
-  - same_shape(?o, ?p) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), has_shape(?o, ?s), has_shape(?p, ?s).
+  - same_shape(?o, ?p) :- candidate_hole(?a, ?p), manipulated_object(?a, ?o), mating_shape(?o, ?s), has_shape(?p, ?s).
   - has_clearance(?o, ?p) :- radial_clearance(?o, ?p, _).
   - id: tried_holes
     rule: tried_holes(?a, ?l) :- ?l = list ?p { candidate_hole(?a, ?p) }.
@@ -130,13 +140,13 @@ rules:
     doc: the object's pointing direction against the place's opening direction (Vector1 Against Vector2)
     rule: >-
       place_constraint(?a, ?p, against, pointing_direction, ?v) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
-      constraint_place(?a, ?o, ?p), has_shape(?o, ?s), has_shape(?p, ?s),
+      constraint_place(?a, ?o, ?p), mating_shape(?o, ?s), has_shape(?p, ?s),
       has_pointing_direction(?o, _), has_opening_direction(?p, ?v).
   - id: shape_aligned_same_direction
     doc: the symmetric vectors in the same direction (Vector3 SameDirection Vector4); fixes the rotation about the axis
     rule: >-
       place_constraint(?a, ?p, same_direction, symmetric_vector, ?w) :- spatial_constraint(?a, shape_aligned, ?o, ?b),
-      constraint_place(?a, ?o, ?p), has_shape(?o, ?s), has_shape(?p, ?s),
+      constraint_place(?a, ?o, ?p), mating_shape(?o, ?s), has_shape(?p, ?s),
       has_symmetric_vector(?o, _), has_symmetric_vector(?p, ?w).
   - id: geometric_from_place
     doc: the constraints relative to a place, for the action
@@ -166,7 +176,7 @@ rules:
     doc: a passage of the object's own shape also fixes the roll, as ShapeAligned does for the goal
     rule: >-
       passage_constraint(?a, ?p, same_direction, symmetric_vector, ?w) :- passage_place(?a, ?p),
-      manipulated_object(?a, ?o), has_shape(?o, ?s), has_shape(?p, ?s),
+      manipulated_object(?a, ?o), mating_shape(?o, ?s), has_shape(?p, ?s),
       has_symmetric_vector(?o, _), has_symmetric_vector(?p, ?w).
   - against(?a, ?e, ?v) :- geometric_constraint(?a, against, ?e, ?v).
   - same_direction(?a, ?e, ?v) :- geometric_constraint(?a, same_direction, ?e, ?v).

@@ -37,7 +37,7 @@ namespace ompl_semantic
 
         bool KeyConfigurationSampler::accept(ob::State *state, const Eigen::Vector3d &p, const Eigen::Quaterniond &q)
         {
-            setSe3(state, p, q);
+            setSe3(state, border_.anchorBody.isZero() ? p : Eigen::Vector3d(p - q * border_.anchorBody), q);
             ++checks_;
             return si_->satisfiesBounds(state) && si_->isValid(state);
         }

@@ -114,6 +114,16 @@ namespace ompl_semantic::cli
                                            {"depth", h.top - h.floor},
                                            {"summary", h.summary}});
             }
+            for (const auto &g : b.pegs)
+                jb["pegs"].push_back({{"name", g.name},
+                                      {"tip", vec(g.tip)},
+                                      {"direction", vec(g.direction)},
+                                      {"section", g.section.shapeName()},
+                                      {"circumradius", g.section.circumradius()},
+                                      {"min_width", g.section.minWidth()},
+                                      {"length", g.length},
+                                      {"shoulder", g.shoulder},
+                                      {"summary", g.summary}});
             if (!b.featureNotes.empty())
                 jb["features"] = b.featureNotes;
             return jb;
@@ -226,6 +236,8 @@ namespace ompl_semantic::cli
                 if (b.geometryType != "block")
                     for (const auto &h : b.holes)
                         std::printf("  %s hole %s\n", b.name.c_str(), h.summary.c_str());
+                for (const auto &g : b.pegs)
+                    std::printf("  %s peg %s\n", b.name.c_str(), g.summary.c_str());
                 for (const auto &n : b.featureNotes)
                     std::printf("  %s %s\n", b.name.c_str(), n.c_str());
             }

@@ -276,6 +276,7 @@ namespace ompl_semantic::detail
                 readMeshFile(r, b, limits);
             if (b.geometryType != "block")
                 readMeshHoles(file, r, b);
+            readMeshPegs(file, r, b);
         }
         catch (const std::invalid_argument &e)
         {

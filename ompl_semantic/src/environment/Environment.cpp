@@ -31,8 +31,11 @@ namespace ompl_semantic
 
         for (const auto &b : scene_.bodies)
         {
-            if (!b.movable || !b.section || b.geometryType == "block")
+            const std::optional<PegInfo> peg = b.movable && b.geometryType != "block" ? matingPeg(b) : std::nullopt;
+            if (!peg)
                 continue;
+            // A declared peg has its own frame; a body that is its own peg needs both elements to be placed.
+            const bool placeable = !peg->ofWholeBody || (b.elements.pointingDirection && b.elements.symmetricVector);
             for (const auto &p : scene_.places)
             {
                 if (p.kind != Place::Kind::Hole || p.onto)  // a shaft's place: ontoClearances below
@@ -40,29 +43,17 @@ namespace ompl_semantic
                 Clearance c;
                 c.body = b.name;
                 c.place = p.name;
-                c.sameShape = b.shape == p.shape;
-                c.width = b.section->minWidth();
-                // Compare the sections in the hole's frame: the body's section as seen when its pointing
-                // direction is against the opening (a pointing direction of +z mirrors the section), each
-                // turned so that its symmetric vector is the x axis. The best roll is then the angle between
+                c.sameShape = peg->ofWholeBody ? b.shape == p.shape : peg->shape() == p.shape;
+                c.width = peg->section.minWidth();
+                // Compare the sections in the hole's frame, which is the peg's frame once the peg is in (Peg.h),
+                // each turned so that its symmetric vector is the x axis. The best roll is then the angle between
                 // the two symmetric vectors, which is how insertedPose() and the query's goal use it; the
                 // hole's section is stored with its rotation applied, and comparing it as stored counted that
                 // rotation twice (a 12-gon hole rotated by 10 degrees was entered 20 degrees off).
-                Section2D inner = *b.section;
-                const Eigen::Vector3d sym = b.elements.symmetricVector.value_or(Eigen::Vector3d::UnitX());
-                double bodyAngle = std::atan2(sym.y(), sym.x());
-                if (b.elements.pointingDirection && b.elements.pointingDirection->z() > 0)
+                c.section = sectionClearance(peg->canonicalSection(), p.section->rotated(-p.sectionRotation), &c.roll);
+                if (c.section > 0.0 && placeable)
                 {
-                    for (auto &v : inner.vertices)
-                        v.y() = -v.y();
-                    std::reverse(inner.vertices.begin(), inner.vertices.end());  // keep it counter-clockwise
-                    bodyAngle = -bodyAngle;
-                }
-                inner = inner.rotated(-bodyAngle);
-                c.section = sectionClearance(inner, p.section->rotated(-p.sectionRotation), &c.roll);
-                if (c.section > 0.0 && b.elements.pointingDirection && b.elements.symmetricVector)
-                {
-                    const double depth = std::min(b.length, p.zMax - p.zMin) * 0.5;
+                    const double depth = std::min(peg->length, p.zMax - p.zMin) * 0.5;
                     c.measured = worlds_.at(b.name)->distance(insertedPose(b, p, depth, c.roll));
                 }
                 clearances_.push_back(c);
@@ -120,8 +111,11 @@ namespace ompl_semantic
 
     Eigen::Isometry3d Environment::insertedPose(const RigidBody &body, const Place &place, double depth, double roll) const
     {
-        const Eigen::Vector3d p = body.elements.pointingDirection.value_or(-Eigen::Vector3d::UnitZ()).normalized();
-        Eigen::Vector3d s = body.elements.symmetricVector.value_or(Eigen::Vector3d::UnitX());
+        const std::optional<PegInfo> peg = matingPeg(body);
+        const PegInfo lead = peg ? *peg : PegInfo{};
+        const Eigen::Vector3d p = peg ? lead.direction
+                                      : body.elements.pointingDirection.value_or(-Eigen::Vector3d::UnitZ()).normalized();
+        Eigen::Vector3d s = peg ? lead.symmetricVector : body.elements.symmetricVector.value_or(Eigen::Vector3d::UnitX());
         s = (s - s.dot(p) * p).normalized();
         const Eigen::Vector3d into = -place.openingDirection();
         Eigen::Vector3d t = Eigen::AngleAxisd(roll, place.openingDirection()) * place.symmetricVector();
@@ -131,9 +125,10 @@ namespace ompl_semantic
         T << into, t, into.cross(t);
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.linear() = T * B.transpose();
-        const double lead = body.extentAlong(p);
+        // The peg's tip at the depth: on the body's axis for a body that is its own peg (as it always was).
+        const Eigen::Vector3d tip = peg ? lead.tip : Eigen::Vector3d(p * body.extentAlong(p));
         const Eigen::Vector3d leadWorld = place.openingCenter() + into * depth;
-        pose.translation() = leadWorld - pose.linear() * (p * lead);
+        pose.translation() = leadWorld - pose.linear() * tip;
         return pose;
     }
 }  // namespace ompl_semantic

@@ -182,10 +182,11 @@ namespace ompl_semantic
             parametricElements(b);
             if (r.has("semantics"))
                 readSemantics(r, what, b);
-            const bool inferElements = b.geometryType == "mesh" && b.movable && !r.has("elements");
+            const bool inferElements = b.geometryType == "mesh" && b.movable && !r.has("elements") && b.pegs.empty();
             const std::string givenShape = b.shape;  // "mesh" unless semantics: {shape} said otherwise
             if (r.has("elements"))
                 readElements(path, r.required("elements"), what, b.elements);
+            pegElements(r, b);
             r.finish();
             checkInWorkspace(b, scene.workspace);
             if (inferElements)

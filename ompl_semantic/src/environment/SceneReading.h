@@ -53,6 +53,13 @@ namespace ompl_semantic::detail
     /** \brief `holes:` of a non-block body: `detect`, or a list of declared holes verified against the mesh. */
     void readMeshHoles(const std::string &file, MapReader &r, RigidBody &b);
 
+    /** \brief `pegs:` of a movable mesh: `detect`, or a list of declared pegs verified against the mesh (MeshPegs.cpp). */
+    void readMeshPegs(const std::string &file, MapReader &r, RigidBody &b);
+
+    /** \brief A part with pegs points as its first peg does: its pointing direction and symmetric vector are the
+        peg's. \throws InputError at `elements` when they are given too. */
+    void pegElements(MapReader &r, RigidBody &b);
+
     /** \brief Elements, section and shape of a movable mesh without `elements`, inferred from its mesh. */
     void inferMeshPeg(const FileLocation &where, RigidBody &b);
 

@@ -32,6 +32,7 @@ namespace ompl_semantic
             in.region.openingCenter = border.center;
             in.region.into = border.placeB == next ? border.normal : Eigen::Vector3d(-border.normal);
             in.region.leadBody = goalRegion.leadBody;
+            in.region.pointingBody = goalRegion.pointingBody;
             in.region.orientation = passage.orientation;
             in.region.orientation.primary.worldTarget = in.region.into;
             return in;
@@ -47,7 +48,7 @@ namespace ompl_semantic
             path(std::make_shared<ompl::geometric::PathGeometric>(si, query.getStartState(0))),
             current(si->getStateSpace())
         {
-            const Eigen::Vector3d pointing = target.region.leadBody.normalized();
+            const Eigen::Vector3d pointing = target.region.pointing();
             objectLength = object.extentAlong(pointing) + object.extentAlong(-pointing);
             clearance = std::max(target.clearance, 1e-5);
             si->getStateSpace()->copyState(current.get(), query.getStartState(0));

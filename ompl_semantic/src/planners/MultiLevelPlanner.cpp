@@ -309,6 +309,13 @@ namespace ompl_semantic
         const double margin = std::max(2.0 * clearance, 1e-3);
         samplers::BorderSpec spec;
         spec.center = entry.pose(-margin, entry.orientation.targetRotations().front()).translation();
+        if (!entry.pointingBody.isZero())
+        {
+            // The leading point is off the body's axis (a peg on the side of a part): it, not the origin, is drawn
+            // on the axis, whatever the roll.
+            spec.center = entry.openingCenter - margin * entry.into;
+            spec.anchorBody = entry.leadBody;
+        }
         spec.normal = entry.into;
         spec.radius = 0.25 * clearance;
         samplers::KeySearchParams kp;
@@ -689,8 +696,11 @@ namespace ompl_semantic
         samplers::RegionSpec region;
         samplers::Place sp;
         // For the goal place, the cells bound the object's leading point; shift them to bound its origin.
-        const Eigen::Vector3d shift = goalStep ? Eigen::Vector3d(-(run.target.region.into * run.target.region.leadBody.norm()))
-                                               : Eigen::Vector3d::Zero();
+        const InsertionRegion &goal = run.target.region;
+        Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+        if (goalStep)
+            shift = goal.pointingBody.isZero() ? Eigen::Vector3d(-(goal.into * goal.leadBody.norm()))
+                                               : Eigen::Vector3d(-(goal.orientation.targetRotations().front() * goal.leadBody));
         for (int c : fs.placeCells(st.place))
             sp.cells.push_back({fs.cells()[c].box.min() + shift, fs.cells()[c].box.max() + shift});
         region.places.push_back(std::move(sp));

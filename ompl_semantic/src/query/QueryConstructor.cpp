@@ -14,6 +14,7 @@
 #include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/ontology_rules/Value.h"
 #include "ompl_semantic/query/GoalRegions.h"
+#include "ompl_semantic/query/PegFacts.h"
 #include "ompl_semantic/validators/SweptMotionValidator.h"
 
 namespace ompl_semantic
@@ -160,6 +161,7 @@ namespace ompl_semantic
             kb.addFact("has_opening_direction", {sym(b.name), v3(-b.normal)}, s);
             kb.addFact("has_center", {sym(b.name), v3(b.center)}, s);
         }
+        emitPegFacts(env, kb);
         for (const auto &c : env.clearances())
         {
             if (c.sameShape)
@@ -317,7 +319,8 @@ namespace ompl_semantic
         samplers::GoalOrientationSpec entryOrientation(const RigidBody &body, std::vector<GeometricConstraint> &constraints,
                                                        const Eigen::Vector3d &into, const Clearance *fit)
         {
-            const int order = body.section ? body.section->symmetryOrder() : 1;
+            const std::optional<PegInfo> peg = matingPeg(body);
+            const int order = peg ? peg->section.symmetryOrder() : 1;
             int primaryIndex = -1, secondaryIndex = -1;
             for (std::size_t i = 0; i < constraints.size(); ++i)
             {
@@ -353,9 +356,13 @@ namespace ompl_semantic
             const Eigen::Vector3d p = pointingOf(body);
             r.openingCenter = hole.openingCenter();
             r.into = -hole.openingDirection();
-            r.leadBody = p * body.extentAlong(p);
+            // The peg's tip leads; a part's peg may lie off the body's axis, so the region knows its direction too.
+            const std::optional<PegInfo> peg = matingPeg(body);
+            r.leadBody = peg ? peg->tip : Eigen::Vector3d(p * body.extentAlong(p));
+            if (peg && !peg->ofWholeBody)
+                r.pointingBody = peg->direction;
             const double holeDepth = hole.zMax - hole.zMin;
-            const double bodyLength = std::max(body.length, 1e-3);
+            const double bodyLength = std::max(peg ? peg->length : body.length, 1e-3);
             r.maxDepth = std::min(holeDepth, bodyLength) * 0.9;
             r.minDepth = std::min(holeDepth, bodyLength) * 0.5;
             r.tolerance = std::max(c.clearance, 1e-4);

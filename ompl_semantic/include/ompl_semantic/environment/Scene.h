@@ -10,6 +10,7 @@
 
 #include "ompl_semantic/environment/InputError.h"
 #include "ompl_semantic/environment/Mesh.h"
+#include "ompl_semantic/environment/Peg.h"
 
 namespace ompl_semantic
 {
@@ -55,6 +56,9 @@ namespace ompl_semantic
         double length = 0.0;
         double sectionRotation = 0.0;
         std::vector<HoleInfo> holes;  ///< a block's holes, a mesh's declared or detected holes
+        /** \brief A movable mesh's declared or detected pegs (`pegs:`); empty for a body that is its own peg
+            (matingPeg() derives that one). */
+        std::vector<PegInfo> pegs;
         /** \brief Features found in the mesh that the model cannot use (a hole whose outline is not a simple
             polygon), and how the body's elements were inferred; listed by `check`. */
         std::vector<std::string> featureNotes;

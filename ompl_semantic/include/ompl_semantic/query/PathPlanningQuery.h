@@ -34,6 +34,9 @@ namespace ompl_semantic
         Eigen::Vector3d into;  ///< unit, world: from the opening into the hole
         double minDepth = 0.0, maxDepth = 0.0;
         Eigen::Vector3d leadBody;  ///< the object's leading point (body frame)
+        /** \brief The object's pointing direction (body frame) when its leading point is not on it through the body's
+            origin (the tip of a peg on the side of a part); zero: the direction of leadBody. */
+        Eigen::Vector3d pointingBody = Eigen::Vector3d::Zero();
         samplers::GoalOrientationSpec orientation;
         /** \brief Half-widths of the region across the axis (metres), along lateralAxis and along into x
             lateralAxis: the leading point may be anywhere in that rectangle around the axis (a `put` into a box
@@ -43,6 +46,8 @@ namespace ompl_semantic
         double tolerance = 1e-3;  ///< position tolerance of isSatisfied (metres)
         double angleTolerance = 0.01;
 
+        /** \brief The object's pointing direction in the body frame (unit). */
+        Eigen::Vector3d pointing() const { return pointingBody.isZero() ? leadBody.normalized() : pointingBody; }
         /** \brief Pose of the object with its leading point at \a depth and rotation \a q. */
         Eigen::Isometry3d pose(double depth, const Eigen::Quaterniond &q) const;
         /** \brief Distance (metres) of a world point from the region's axis, beyond its lateral half-widths. */

@@ -26,6 +26,10 @@ namespace ompl_semantic
             Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};
             /** \brief Extent of the border disc. */
             double radius = 0.0;
+            /** \brief The body-frame point that is drawn on the disc: zero, the body's origin; else (a peg on the
+                side of a part) the state's position is the drawn point minus its rotation times this point, so
+                that the point stays on the disc whatever roll is drawn. */
+            Eigen::Vector3d anchorBody{Eigen::Vector3d::Zero()};
         };
 
         /** \brief Parameters of the KeyConfigurationSampler's draw and local search. */

@@ -1,0 +1,14 @@
+# corpus case: a declared peg longer than the spigot (30 mm; 20 mm of it stand on the cap's face)
+name: corpus
+units: metres
+workspace: {min: [-0.16, -0.06, 0.0], max: [0.16, 0.3, 0.22]}
+bodies:
+  - name: cap
+    class: Part
+    mobility: movable
+    geometry:
+      type: mesh
+      file: ../../../scenes/parts/cap_circle/cap.obj
+      pegs:
+        - {name: spigot, at: [0.0, 0.06, 0.0], direction: [0.0, 1.0, 0.0], section: {shape: circle, radius: 0.01, segments: 48}, length: 0.03}
+    pose: {position: [0.06, 0.21, 0.11]}
