@@ -3,6 +3,9 @@
 // fit is computed in the peg's frame and the hole's, the goal places the peg's tip in the hole and the part where
 // that puts it, the rules take the part's mating shape from its peg, and GTO inserts it straight along the axis.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -115,4 +118,92 @@ TEST(PartPegs, CheckListsThePegsOfEachPart)
     EXPECT_EQ(status, 0) << out;
     EXPECT_THAT(out, HasSubstr("bolt peg shank: declared and verified, axis (0, 0, -1)"));
     EXPECT_THAT(out, HasSubstr("on a shoulder"));
+}
+
+namespace
+{
+    /** config/parts/NAME.yaml with `depth: DEPTH` on its action, written to a scratch file. */
+    std::string withDepth(const std::string &name, const std::string &depth)
+    {
+        std::ifstream in(source("config/parts/" + name + ".yaml"));
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string key = "constraints: [shape_aligned]}";
+        text.replace(text.find(key), key.size(), "constraints: [shape_aligned], depth: " + depth + "}");
+        const std::string scene = "scene: ../../scenes/";
+        text.replace(text.find(scene), scene.size(), "scene: " + source("scenes/"));
+        const auto dir = std::filesystem::temp_directory_path() / "ompl_semantic_test_part_depth";
+        std::filesystem::create_directories(dir);
+        const std::string file = (dir / (name + "_" + depth + ".yaml")).string();
+        std::ofstream(file) << text;
+        return file;
+    }
+
+    double depthReached(const std::string &experiment, int &status)
+    {
+        const std::string out = ompl_semantic_test::runCli("plan " + experiment + " --json --time 20 --out " +
+                                                               std::filesystem::path(experiment).parent_path().string(),
+                                                           status);
+        const auto at = out.find("\"depth_reached\":");
+        return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 16));
+    }
+}  // namespace
+
+TEST(PartPegs, TheDepthIsSeatedFullOrGivenAndPlanSaysWhereItGot)
+{
+    // The cap's shoulder stops it 20 mm in (its spigot's length), 5 mm short of the hole's floor; the bolt's head
+    // stops on the plate with its shank through the 12 mm plate.
+    int status = -1;
+    EXPECT_NEAR(depthReached(withDepth("cap_circle_offset", "seated"), status), 19.9e-3, 0.11e-3);
+    EXPECT_EQ(status, 0);
+    EXPECT_NEAR(depthReached(withDepth("cap_circle_offset", "0.012"), status), 12e-3, 0.11e-3);
+    EXPECT_EQ(status, 0);
+    EXPECT_NEAR(depthReached(withDepth("bolt", "seated"), status), 19.9e-3, 0.11e-3);
+    EXPECT_EQ(status, 0);
+    // Past the shoulder: a located error that says what stops the part.
+    const std::string err = ompl_semantic_test::runCli("plan " + withDepth("cap_circle_offset", "0.03"), status, "&1");
+    EXPECT_EQ(status, 2) << err;
+    EXPECT_THAT(err, HasSubstr(":6:109: action 'insert_cap': 'depth' 30.000 mm lies past what stops cap in HOLE: the "
+                               "part's shoulder against the socket's face at 20.000 mm"));
+}
+
+TEST(PartPegs, DetectedPegsAreTheDeclaredOnes)
+{
+    // `pegs: detect` on each part's mesh finds the peg its scene declares: the same tip, axis, section and length.
+    for (const std::string name : {"cap_circle_offset", "cap_u", "cap_arrow", "bolt"})
+    {
+        SCOPED_TRACE(name);
+        const std::string dir = source("scenes/parts/" + name);
+        std::ifstream in(dir + "/scene.yaml");
+        std::string text, line;
+        bool skipping = false;
+        while (std::getline(in, line))
+        {
+            if (skipping && line.find("- {name:") != std::string::npos)
+                continue;  // the declared peg's entry
+            skipping = false;
+            for (const std::string mesh : {"socket.obj", "cap.obj", "plate.obj", "support.obj", "bolt.obj"})
+                if (const auto at = line.find("file: " + mesh); at != std::string::npos)
+                    line.replace(at, 6 + mesh.size(), "file: " + dir + "/" + mesh);
+            if (line.find("pegs:") != std::string::npos)
+            {
+                line = line.substr(0, line.find("pegs:")) + "pegs: detect";
+                skipping = true;
+            }
+            text += line + "\n";
+        }
+        const auto tmp = std::filesystem::temp_directory_path() / ("ompl_semantic_test_detect_" + name + ".yaml");
+        std::ofstream(tmp) << text;
+        const Scene detected = loadScene(tmp.string());
+        const Scene declared = loadScene(dir + "/scene.yaml");
+        const std::string part = name == "bolt" ? "bolt" : "cap";
+        const RigidBody &a = *detected.body(part), &b = *declared.body(part);
+        ASSERT_EQ(a.pegs.size(), 1u) << text;
+        ASSERT_EQ(b.pegs.size(), 1u);
+        EXPECT_LT((a.pegs[0].tip - b.pegs[0].tip).norm(), 1e-5);
+        EXPECT_LT((a.pegs[0].direction - b.pegs[0].direction).norm(), 1e-9);
+        EXPECT_NEAR(a.pegs[0].length, b.pegs[0].length, 1e-5);
+        EXPECT_NEAR(a.pegs[0].section.minWidth(), b.pegs[0].section.minWidth(), 1e-5);
+        EXPECT_EQ(a.pegs[0].shoulder, b.pegs[0].shoulder);
+        std::filesystem::remove(tmp);
+    }
 }

@@ -59,7 +59,24 @@ namespace ompl_semantic::cli
             bool revalidated = false;
             std::string revalidationProblem;
             std::size_t states = 0;
+            std::string usedPlace;
+            std::optional<double> depth;  ///< insert: how far the leading point (a peg's tip) ended past the opening
         };
+
+        /** How far past the opening of the goal place used the path's last state has the leading point. */
+        std::optional<double> depthReached(const ActionSpec &action, const PathPlanningQuery &query, const std::string &used,
+                                           const ompl::geometric::PathGeometric &path)
+        {
+            if (action.identity != "insert" || path.getStateCount() == 0)
+                return std::nullopt;
+            for (const auto &c : query.candidates)
+                if (c.place == (used.empty() ? query.goalPlace : used))
+                {
+                    const Eigen::Isometry3d end = stateToPose(path.getState(path.getStateCount() - 1));
+                    return (end * c.region.leadBody - c.region.openingCenter).dot(c.region.into);
+                }
+            return std::nullopt;
+        }
 
         /** Seconds of wall clock since the start, or since the previous lap. */
         class Stopwatch
@@ -133,6 +150,7 @@ namespace ompl_semantic::cli
             auto path = std::static_pointer_cast<ompl::geometric::PathGeometric>(query.getSolutionPath());
             outcome.length = path->length();
             outcome.states = path->getStateCount();
+            outcome.depth = depthReached(action, query, outcome.usedPlace, *path);
             const PathRevalidation check = revalidatePath(env, action.object, *path, env.motionResolution() / 10.0);
             outcome.revalidated = check.valid;
             outcome.revalidationProblem = check.problem;
@@ -174,6 +192,8 @@ namespace ompl_semantic::cli
             j["path_length"] = outcome.length;
             j["path_states"] = outcome.states;
             j["path_file"] = outcome.pathFile;
+            if (outcome.depth)
+                j["depth_reached"] = *outcome.depth;
             j["goal_place"] = planner.usedGoalPlace().empty() ? query.goalPlace : planner.usedGoalPlace();
             j["steps"] = planner.stepReports();
             j["properties"] = planner.runProperties();
@@ -198,6 +218,8 @@ namespace ompl_semantic::cli
             if (query.candidates.size() > 1)
                 std::printf("  goal place used: %s (of %zu candidates)\n",
                             planner.usedGoalPlace().empty() ? "none" : planner.usedGoalPlace().c_str(), query.candidates.size());
+            if (outcome.depth)
+                std::printf("  depth reached: the leading point %.3f mm past the opening\n", *outcome.depth * 1e3);
             std::printf("%s in %.3f s: %s samples, %s collision checks", outcome.solved ? "solved" : "NOT solved", phases.solve,
                         property(planner, "samples INTEGER").c_str(), property(planner, "collision checks INTEGER").c_str());
             if (!outcome.pathFile.empty())
@@ -257,6 +279,7 @@ namespace ompl_semantic::cli
         outcome.status = planner->solve(ompl::base::timedPlannerTerminationCondition(run.timeLimit));
         phases.solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         outcome.solved = outcome.status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        outcome.usedPlace = planner->usedGoalPlace();
         if (outcome.solved)
             keepPath(*env, action, *query, run, outcome, phases);
         phases.total = clock.total();

@@ -1,4 +1,5 @@
 // One primitive action of an experiment or task file: its identity, object, reference and the keys of its identity.
+#include <cmath>
 #include <set>
 
 #include "ompl_semantic/environment/YamlReader.h"
@@ -52,6 +53,23 @@ namespace ompl_semantic
             return t;
         }
 
+        /** `depth: seated | full | METRES` of an insert. */
+        void readDepth(MapReader &r, ActionSpec &a)
+        {
+            const YAML::Node d = r.required("depth");
+            a.depthWhere = locationOf(r.file(), d);
+            const std::string text = d.IsScalar() ? d.Scalar() : std::string();
+            if (text == "seated" || text == "full")
+            {
+                a.depth = text;
+                return;
+            }
+            a.depth = "metres";
+            a.depthMetres = toNumber(r.file(), d, "action '" + a.id + "': 'depth' (seated, full or a depth in metres)");
+            if (!(a.depthMetres > 0.0) || !std::isfinite(a.depthMetres))
+                r.fail(d, "action '" + a.id + "': 'depth' must be seated, full or a positive depth in metres");
+        }
+
         /** The keys only some identities have; each is refused, located, on the others. */
         void readIdentityKeys(MapReader &r, ActionSpec &a)
         {
@@ -64,6 +82,9 @@ namespace ompl_semantic
             only("face_down", "put");
             only("rest", "put");
             only("pose", "move");
+            only("depth", "insert");
+            if (a.identity == "insert" && r.has("depth"))
+                readDepth(r, a);
             if (a.identity == "put")
             {
                 a.upright = r.boolean("upright", false);

@@ -14,6 +14,7 @@
 #include "ompl_semantic/environment/YamlReader.h"
 #include "ompl_semantic/ontology_rules/Value.h"
 #include "ompl_semantic/query/GoalRegions.h"
+#include "ompl_semantic/query/InsertDepth.h"
 #include "ompl_semantic/query/PegFacts.h"
 #include "ompl_semantic/validators/SweptMotionValidator.h"
 
@@ -350,7 +351,8 @@ namespace ompl_semantic
         }
 
         /** Goal region: on the hole's axis, aligned as the candidate's constraints say. */
-        InsertionRegion goalRegion(const RigidBody &body, const Place &hole, GoalCandidate &c, const Clearance *fit)
+        InsertionRegion goalRegion(const ActionSpec &action, const RigidBody &body, const Place &hole, GoalCandidate &c,
+                                   const Clearance *fit)
         {
             InsertionRegion r;
             const Eigen::Vector3d p = pointingOf(body);
@@ -365,6 +367,12 @@ namespace ompl_semantic
             const double bodyLength = std::max(peg ? peg->length : body.length, 1e-3);
             r.maxDepth = std::min(holeDepth, bodyLength) * 0.9;
             r.minDepth = std::min(holeDepth, bodyLength) * 0.5;
+            if (peg)
+                if (const auto d = actionDepths(action, *peg, hole))
+                {
+                    r.minDepth = d->min;
+                    r.maxDepth = d->max;
+                }
             r.tolerance = std::max(c.clearance, 1e-4);
             r.angleTolerance = std::max(c.clearance / std::max(body.mesh.radius(), 1e-3), 1e-3);
             r.orientation = entryOrientation(body, c.constraints, r.into, fit);
@@ -585,7 +593,7 @@ namespace ompl_semantic
         }
         const Clearance *clear = env_.clearance(action.object, c.place);
         c.clearance = clear ? clear->section : 0.0;
-        c.region = goalRegion(body, *goal, c, clear);
+        c.region = goalRegion(action, body, *goal, c, clear);
     }
 
     std::vector<PassageSpec> QueryConstructor::passages(const ActionSpec &action, const RigidBody &body,

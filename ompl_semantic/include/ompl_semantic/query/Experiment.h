@@ -58,6 +58,13 @@ namespace ompl_semantic
         /** \brief When the rules give several goal places: "union" (the goal is all of them, tried in rank order)
             or "refuse" (an error asking for a constraint that selects one). Action key several_goals. */
         std::string severalGoals = "union";
+        /** \brief insert: how deep the leading point (a peg's tip) goes (`depth`, docs/experiment-format.md):
+            "seated" (as far as the part goes: the hole's floor or the part's shoulder against the socket's face,
+            0.1 mm short), "full" (the peg's whole length, or seated when that is less), "metres" (\a depthMetres);
+            empty: the default range (between 50 % and 90 % of the shorter of the peg and the hole). */
+        std::string depth;
+        double depthMetres = 0.0;
+        FileLocation depthWhere;
         FileLocation where;
     };
 
