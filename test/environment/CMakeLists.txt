@@ -5,3 +5,4 @@ ompl_semantic_add_test(test_env_freespace test_freespace.cpp ompl_semantic::ompl
 ompl_semantic_add_test(test_env_scaling test_scaling.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_env_nonconvex test_nonconvex.cpp ompl_semantic::ompl_semantic)
 ompl_semantic_add_test(test_env_workspace_bounds test_workspace_bounds.cpp ompl_semantic::ompl_semantic)
+ompl_semantic_add_test(test_env_section_offset test_section_offset.cpp ompl_semantic::ompl_semantic)

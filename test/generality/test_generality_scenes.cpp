@@ -185,11 +185,13 @@ namespace
              {{"P_CROSS", kUp}, {"P_KEY", kUp}, {"P_U", v(1, 0, 0)}},
              // Every peg 0.2 mm smaller than its hole on each side; widths are the thinnest parts (the cross's
              // arms, the key's tab, the U's arms). The key's circles are 31-sided and the U's centroids 74.6 um
-             // apart, so their gaps at the centred pose are 0.11679 and 0.12545 mm (computed outside the library
-             // from the outlines of scripts/make_nonconvex_parts.py).
+             // apart: centred, their gaps are 0.11679 and 0.12545 mm; the fit moves the peg off the centroids'
+             // axis (issue 23), to 0.19345 mm (87.1 um along the key's tab) and 0.20000 mm (74.6 um), as a
+             // search over roll and translation outside the library finds from the outlines of
+             // scripts/make_nonconvex_parts.py.
              {{"cross_peg", "P_CROSS", 0.0002 / 0.006, 0.006},
-              {"key_peg", "P_KEY", 0.00011679 / 0.0036, 0.0036},
-              {"u_peg", "P_U", 0.00012545 / 0.0046, 0.0046}},
+              {"key_peg", "P_KEY", 0.00019345 / 0.0036, 0.0036},
+              {"u_peg", "P_U", 0.0002 / 0.0046, 0.0046}},
              {{"insert_cross", "P_CROSS", {"P1", "P_CROSS"}, 1, ""},
               {"insert_key", "P_KEY", {"P1", "P_KEY"}, 1, ""},
               {"insert_u", "P_U", {"P1", "P_U"}, 1, ""}},

@@ -35,7 +35,7 @@ namespace
         double gap;  ///< designed radial gap of the sections (scripts/make_part_scenes.py), metres
     };
     // The circles' facets leave 0.3991 of the 0.4 mm; the non-convex holes are centred on their area centroids,
-    // which are off the pegs' (up to 150 um for the U): the centred fit sees less room there.
+    // which are off the pegs' (up to 150 um for the U): only a fit that moves the peg off that axis sees 0.4 mm.
     const Part kParts[] = {{"cap_circle", "cap", "HOLE", 0.3991e-3},        {"cap_circle_offset", "cap", "HOLE", 0.3991e-3},
                            {"cap_cross", "cap", "HOLE", 0.4e-3},            {"cap_key", "cap", "HOLE", 0.4e-3},
                            {"cap_u", "cap", "HOLE", 0.4e-3},                {"cap_arrow", "cap", "HOLE", 0.4e-3},
@@ -56,11 +56,8 @@ TEST(PartPegs, TheFitOfAPegIsTakenInItsOwnFrameWhateverItsAxis)
         const Clearance *c = env.clearance(p.object, p.place);
         ASSERT_NE(c, nullptr);
         EXPECT_TRUE(c->sameShape);
-        // The section fit: at most the designed gap, and for the circles that gap to a micrometre.
-        EXPECT_GT(c->section, 0.5 * p.gap);
-        EXPECT_LE(c->section, p.gap + 1e-6);
-        if (std::string(p.name).find("circle") != std::string::npos || std::string(p.name) == "bolt")
-            EXPECT_NEAR(c->section, p.gap, 1e-6);
+        // The section fit is the designed gap, the non-convex ones too: their fit searches the translation.
+        EXPECT_NEAR(c->section, p.gap, 1e-6);
         // FCL at the inserted pose (the peg half in, the part placed where the peg puts it) agrees with the fit.
         EXPECT_GT(c->measured, 0.9 * c->section);
         EXPECT_LE(c->measured, p.gap + 1e-6);

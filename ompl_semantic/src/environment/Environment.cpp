@@ -50,11 +50,12 @@ namespace ompl_semantic
                 // the two symmetric vectors, which is how insertedPose() and the query's goal use it; the
                 // hole's section is stored with its rotation applied, and comparing it as stored counted that
                 // rotation twice (a 12-gon hole rotated by 10 degrees was entered 20 degrees off).
-                c.section = sectionClearance(peg->canonicalSection(), p.section->rotated(-p.sectionRotation), &c.roll);
+                c.section = sectionFitWithOffset(peg->canonicalSection(), p.section->rotated(-p.sectionRotation), &c.roll,
+                                                 &c.offset);
                 if (c.section > 0.0 && placeable)
                 {
                     const double depth = std::min(peg->length, p.zMax - p.zMin) * 0.5;
-                    c.measured = worlds_.at(b.name)->distance(insertedPose(b, p, depth, c.roll));
+                    c.measured = worlds_.at(b.name)->distance(insertedPose(b, p, depth, c.roll, c.worldOffset(p)));
                 }
                 clearances_.push_back(c);
             }
@@ -109,7 +110,8 @@ namespace ompl_semantic
         return std::make_shared<CollisionWorld>(scene_, movingBody, bodies_);
     }
 
-    Eigen::Isometry3d Environment::insertedPose(const RigidBody &body, const Place &place, double depth, double roll) const
+    Eigen::Isometry3d Environment::insertedPose(const RigidBody &body, const Place &place, double depth, double roll,
+                                                const Eigen::Vector3d &offset) const
     {
         const std::optional<PegInfo> peg = matingPeg(body);
         const PegInfo lead = peg ? *peg : PegInfo{};
@@ -127,7 +129,7 @@ namespace ompl_semantic
         pose.linear() = T * B.transpose();
         // The peg's tip at the depth: on the body's axis for a body that is its own peg (as it always was).
         const Eigen::Vector3d tip = peg ? lead.tip : Eigen::Vector3d(p * body.extentAlong(p));
-        const Eigen::Vector3d leadWorld = place.openingCenter() + into * depth;
+        const Eigen::Vector3d leadWorld = place.openingCenter() + offset + into * depth;
         pose.translation() = leadWorld - pose.linear() * tip;
         return pose;
     }

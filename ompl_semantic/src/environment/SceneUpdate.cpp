@@ -82,8 +82,9 @@ namespace ompl_semantic
             near.max().array() += inner->mesh.radius();
             if (!near.intersects(changed[0]) && !near.intersects(changed[1]))
                 continue;
-            const double depth = std::min(inner->length, p->zMax - p->zMin) * 0.5;
-            c.measured = worlds_.at(inner->name)->distance(insertedPose(*inner, *p, depth, c.roll));
+            const std::optional<PegInfo> peg = matingPeg(*inner);  // as the fresh build measures it
+            const double depth = std::min(peg ? peg->length : inner->length, p->zMax - p->zMin) * 0.5;
+            c.measured = worlds_.at(inner->name)->distance(insertedPose(*inner, *p, depth, c.roll, c.worldOffset(*p)));
             ++update.clearancesMeasured;
         }
     }

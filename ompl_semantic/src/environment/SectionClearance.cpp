@@ -123,6 +123,11 @@ namespace ompl_semantic
         }
     }  // namespace
 
+    double sectionGap(const Section2D &inner, const Section2D &outer)
+    {
+        return generalGap(inner.vertices, inner, outer);
+    }
+
     double sectionClearance(const Section2D &inner, const Section2D &outer, double *bestAngle)
     {
         if (!inner.convex || !outer.convex)

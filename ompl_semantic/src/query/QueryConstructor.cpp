@@ -356,7 +356,8 @@ namespace ompl_semantic
         {
             InsertionRegion r;
             const Eigen::Vector3d p = pointingOf(body);
-            r.openingCenter = hole.openingCenter();
+            // A non-convex peg fits best off the hole's centroid axis: the goal's axis is where the fit puts it.
+            r.openingCenter = hole.openingCenter() + (fit ? fit->worldOffset(hole) : Eigen::Vector3d::Zero());
             r.into = -hole.openingDirection();
             // The peg's tip leads; a part's peg may lie off the body's axis, so the region knows its direction too.
             const std::optional<PegInfo> peg = matingPeg(body);

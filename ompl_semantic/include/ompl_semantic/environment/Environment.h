@@ -21,6 +21,15 @@ namespace ompl_semantic
         double measured = -1.0;    ///< FCL distance between the body at its inserted pose and the other bodies; -1 if not measured
         double width = 0.0;        ///< the body's smallest cross-section width
         double roll = 0.0;         ///< roll of the body's section that achieves the clearance
+        /** \brief Where the peg's axis lies from the hole's at that fit, in the hole's section frame turned to its
+            symmetric vector (x); zero but for a non-convex pair (sectionFitWithOffset). */
+        Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+        /** \brief \a offset in world coordinates, across the axis of hole \a place. */
+        Eigen::Vector3d worldOffset(const Place &place) const
+        {
+            const Eigen::Vector3d x = place.symmetricVector(), y = place.openingDirection().cross(x);
+            return offset.x() * x + offset.y() * y;
+        }
         double relative() const { return width > 0 ? section / width : 0.0; }
     };
 
@@ -65,7 +74,8 @@ namespace ompl_semantic
         /** \brief The pose of \a body inside the hole \a place: its pointing direction against the hole's opening
             direction, its symmetric vector along the hole's (rolled by \a roll), its leading point \a depth below
             the opening, on the hole's axis. */
-        Eigen::Isometry3d insertedPose(const RigidBody &body, const Place &place, double depth, double roll) const;
+        Eigen::Isometry3d insertedPose(const RigidBody &body, const Place &place, double depth, double roll,
+                                       const Eigen::Vector3d &offset = Eigen::Vector3d::Zero()) const;
 
         /** \brief This environment with body \a body at \a pose (the scene as a task changes it): the bodies' FCL
             geometry is shared, the collision worlds made again, the free space classified again only in the octree

@@ -74,4 +74,16 @@ namespace ompl_semantic
         golden-section search to 1e-9 rad. A fit window narrower than the scan step is found when it holds an
         edge-parallel roll (where the fits of prismatic parts lie) and the pair is under that cap. */
     double sectionClearance(const Section2D &inner, const Section2D &outer, double *bestAngle = nullptr);
+
+    /** \brief The smallest gap between the outlines of \a inner and \a outer as given (no roll, no shift),
+        negative when \a inner does not lie inside \a outer. Exact for simple polygons, convex or not. */
+    double sectionGap(const Section2D &inner, const Section2D &outer);
+
+    /** \brief The fit of \a inner in \a outer over roll and translation (SectionOffset.cpp): for a non-convex pair
+        (a U, a key, an arrow), whose area centroids need not be where the largest gap puts them, the roll of
+        sectionClearance() and then a compass search of the translation of \a inner, alternated with a roll
+        refinement, to 1 nm. A convex pair is centred, as sectionClearance() gives it. \a bestOffset receives the
+        translation of \a inner (in \a outer's frame). */
+    double sectionFitWithOffset(const Section2D &inner, const Section2D &outer, double *bestAngle,
+                                Eigen::Vector2d *bestOffset);
 }  // namespace ompl_semantic
